@@ -1,0 +1,49 @@
+#ifndef dilatant_scene_initial_state_h
+#define dilatant_scene_initial_state_h
+
+#include <dilatant/mesh/tank_geometry.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/parameter_handler.h>
+
+namespace dilatant
+{
+  /**
+   * The state at gate removal (t = 0): a granular column of uniform solid
+   * fraction in clear fluid at rest.
+   */
+  template <int dim>
+  class InitialState
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /** Solid volume fraction at @p point: phi_0 in the column, 0 outside. */
+    double
+    solid_fraction(const TankGeometry<dim>  &geometry,
+                   const dealii::Point<dim> &point) const;
+
+    /** The same as a deal.II Function, for interpolation. */
+    class SolidFraction : public dealii::Function<dim>
+    {
+    public:
+      SolidFraction(const InitialState &state, const TankGeometry<dim> &geometry);
+      double
+      value(const dealii::Point<dim> &point,
+            const unsigned int        component = 0) const override;
+
+    private:
+      const InitialState      &state;
+      const TankGeometry<dim> &geometry;
+    };
+
+    /** phi_0, the solid fraction of the column. */
+    double column_solid_fraction = 0;
+  };
+} // namespace dilatant
+
+#endif

@@ -1,0 +1,2 @@
+set(TEST_TARGET dilatant)
+deal_ii_pickup_tests()

@@ -1,0 +1,2 @@
+set(TEST_LIBRARIES dilatant-core)
+deal_ii_pickup_tests()
