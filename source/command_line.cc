@@ -66,8 +66,12 @@ namespace dilatant
 
     const bool validate_only = !arguments.empty() && arguments[0] == "--validate";
     const std::size_t n_expected = validate_only ? 2 : 1;
-    if (arguments.size() != n_expected ||
-        (!validate_only && arguments[0].rfind("-", 0) == 0))
+    if (!arguments.empty() && !validate_only && arguments[0].rfind("-", 0) == 0)
+      {
+        say(err, "dilatant: unknown option '" + arguments[0] + "'.\n" + usage);
+        return ExitCode::bad_input;
+      }
+    if (arguments.size() != n_expected)
       {
         say(err, std::string("dilatant: unexpected command line.\n") + usage);
         return ExitCode::bad_input;

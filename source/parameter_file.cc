@@ -23,6 +23,16 @@ namespace dilatant
 
 
   std::string
+  format_number(const double value)
+  {
+    std::ostringstream text;
+    text << value;
+    return text.str();
+  }
+
+
+
+  std::string
   exception_message(const std::exception &exc)
   {
     if (const auto *deal_exc = dynamic_cast<const dealii::ExceptionBase *>(&exc))
@@ -64,7 +74,12 @@ namespace dilatant
       }
     catch (const std::exception &exc)
       {
-        throw InputError(exception_message(exc));
+        std::string message = exception_message(exc);
+        // deal.II 9.4 drops the '>' after the file name in one message.
+        const std::string broken = "of file <" + filename + ":";
+        if (const auto at = message.find(broken); at != std::string::npos)
+          message.replace(at, broken.size(), "of file <" + filename + ">:");
+        throw InputError(message);
       }
   }
 } // namespace dilatant

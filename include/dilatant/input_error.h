@@ -28,6 +28,10 @@ namespace dilatant
                 const std::string &entry,
                 const std::string &value,
                 const std::string &requirement);
+
+  /** A number as a user would write it: shortest form, 6 digits. */
+  std::string
+  format_number(const double value);
 } // namespace dilatant
 
 #endif

@@ -3,20 +3,33 @@
 
 #include <deal.II/grid/grid_generator.h>
 
+#include <stdexcept>
+
 namespace dilatant
 {
   using namespace dealii;
 
-  const std::map<std::string, types::boundary_id> &
+  const std::vector<std::pair<std::string, types::boundary_id>> &
   boundary_names()
   {
-    static const std::map<std::string, types::boundary_id> names = {
+    static const std::vector<std::pair<std::string, types::boundary_id>> names = {
       {"left", BoundaryId::left},
       {"right", BoundaryId::right},
       {"bottom", BoundaryId::bottom},
       {"top", BoundaryId::top},
       {"outlet", BoundaryId::outlet}};
     return names;
+  }
+
+
+
+  types::boundary_id
+  boundary_id(const std::string &name)
+  {
+    for (const auto &[known, id] : boundary_names())
+      if (known == name)
+        return id;
+    throw std::invalid_argument("Unknown boundary name '" + name + "'.");
   }
 
 
@@ -144,7 +157,7 @@ namespace dilatant
                           prm.get("End"),
                           "the outlet must lie on the " + outlet_wall +
                             " wall, whose length is " +
-                            std::to_string(wall_length) + " m");
+                            format_number(wall_length) + " m");
             // The patch is made of coarse faces: it must contain a centre.
             const unsigned int n_faces =
               vertical_wall ? y_repetitions : x_repetitions;
@@ -163,7 +176,7 @@ namespace dilatant
                             ", " + prm.get("End") +
                             "] m contains no centre of a coarse face (coarse "
                             "faces on that wall are " +
-                            std::to_string(face_size) +
+                            format_number(face_size) +
                             " m long); widen the interval or raise the "
                             "repetitions");
           }
@@ -190,7 +203,7 @@ namespace dilatant
     // order of BoundaryId. Mark the outlet on the coarse faces.
     if (outlet_wall == "none")
       return;
-    const types::boundary_id wall = boundary_names().at(outlet_wall);
+    const types::boundary_id wall = boundary_id(outlet_wall);
     const unsigned int       along =
       (wall == BoundaryId::left || wall == BoundaryId::right) ? 1 : 0;
     for (const auto &cell : triangulation.active_cell_iterators())
@@ -206,14 +219,18 @@ namespace dilatant
 
 
   template <int dim>
-  bool
-  TankGeometry<dim>::in_column(const Point<dim> &point) const
+  double
+  TankGeometry<dim>::column_indicator(const Point<dim> &point) const
   {
-    // A relative tolerance keeps mesh nodes on the column edge inside.
+    // A relative tolerance catches mesh nodes on the column edge.
     const double tolerance = 1e-10 * std::max(tank_length, tank_height);
-    return point[0] <= column_length + tolerance &&
-           point[1] <= column_height + tolerance;
+    const auto   step      = [tolerance](const double x, const double edge) {
+      return x < edge - tolerance ? 1. : (x <= edge + tolerance ? 0.5 : 0.);
+    };
+    return step(point[0], column_length) * step(point[1], column_height);
   }
+
+
 
   template class TankGeometry<2>;
 } // namespace dilatant

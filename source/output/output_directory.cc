@@ -31,10 +31,7 @@ namespace dilatant
       reject(directory, "it is empty");
 
     std::error_code error;
-    fs::path        path = fs::absolute(directory, error);
-    if (error)
-      reject(directory, error.message());
-
+    const fs::path  path(directory);
     if (fs::exists(path, error))
       {
         if (!fs::is_directory(path, error))
@@ -49,6 +46,8 @@ namespace dilatant
     fs::path ancestor = path.parent_path();
     while (!ancestor.empty() && !fs::exists(ancestor, error))
       ancestor = ancestor.parent_path();
+    if (ancestor.empty())
+      ancestor = ".";
     if (!fs::is_directory(ancestor, error))
       reject(directory,
              "'" + ancestor.string() + "' is in its path and is not a directory");

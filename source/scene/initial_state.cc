@@ -46,7 +46,7 @@ namespace dilatant
   InitialState<dim>::solid_fraction(const TankGeometry<dim> &geometry,
                                     const Point<dim>        &point) const
   {
-    return geometry.in_column(point) ? column_solid_fraction : 0.;
+    return column_solid_fraction * geometry.column_indicator(point);
   }
 
 

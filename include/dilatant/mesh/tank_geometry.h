@@ -6,8 +6,9 @@
 #include <deal.II/base/types.h>
 #include <deal.II/grid/tria.h>
 
-#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace dilatant
 {
@@ -24,9 +25,16 @@ namespace dilatant
     constexpr dealii::types::boundary_id outlet = 4;
   } // namespace BoundaryId
 
-  /** Symbolic names of the boundary ids, as written in parameter files. */
-  const std::map<std::string, dealii::types::boundary_id> &
+  /**
+   * Symbolic names of the boundary ids, as written in parameter files, in
+   * the order of the ids.
+   */
+  const std::vector<std::pair<std::string, dealii::types::boundary_id>> &
   boundary_names();
+
+  /** The id of the boundary called @p name; throws for an unknown name. */
+  dealii::types::boundary_id
+  boundary_id(const std::string &name);
 
   /**
    * A rectangular tank [0, L_t] x [0, H_t] (x along the bottom, y up) with a
@@ -54,9 +62,14 @@ namespace dilatant
     void
     create_coarse_mesh(dealii::Triangulation<dim> &triangulation) const;
 
-    /** Is @p point inside the initial granular column (boundary included)? */
-    bool
-    in_column(const dealii::Point<dim> &point) const;
+    /**
+     * 1 inside the initial granular column, 0 outside, and on its edge the
+     * mean of the two sides (1/2 on the top and the gate, 1/4 at the corner).
+     * With that convention the nodal interpolant of the column on a mesh
+     * whose lines meet the column edges holds exactly the column's volume.
+     */
+    double
+    column_indicator(const dealii::Point<dim> &point) const;
 
     double tank_length   = 0;
     double tank_height   = 0;

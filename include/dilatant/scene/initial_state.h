@@ -22,7 +22,7 @@ namespace dilatant
     void
     parse_parameters(dealii::ParameterHandler &prm);
 
-    /** Solid volume fraction at @p point: phi_0 in the column, 0 outside. */
+    /** Solid volume fraction: phi_0 times the column indicator. */
     double
     solid_fraction(const TankGeometry<dim>  &geometry,
                    const dealii::Point<dim> &point) const;
