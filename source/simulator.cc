@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -128,6 +129,8 @@ namespace dilatant
                               const bool         last_step)
   {
     const double solid_volume = transport_system.solid_volume();
+    if (step == 0)
+      initial_solid_volume = solid_volume;
 
     std::string fields_file = "-";
     if (field_output.due(time, last_step))
@@ -161,7 +164,11 @@ namespace dilatant
 
     log << "Step " << std::setw(5) << step << std::scientific
         << std::setprecision(6) << "  t = " << time << " s  dt = " << step_size
-        << " s  solid volume = " << solid_volume << " m^2" << std::defaultfloat;
+        << " s  solid volume = " << solid_volume << " m^2 (relative change "
+        << std::setprecision(2)
+        << (solid_volume - initial_solid_volume) /
+             std::max(initial_solid_volume, std::numeric_limits<double>::min())
+        << ")" << std::defaultfloat;
     if (fields_file != "-")
       log << "  -> " << fields_file;
     log << std::endl;

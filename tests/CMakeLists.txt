@@ -11,3 +11,23 @@ if(DEBIAN_PYTHON3)
     COMMAND ${CMAKE_SOURCE_DIR}/scripts/make-parameter-doc --check
             $<TARGET_FILE:dilatant>)
 endif()
+
+# The executable itself on broken input files: exit code 2, a message naming
+# the file and the fault, no output directory (see cmake/check_rejected.cmake).
+file(GLOB _invalid_files ${CMAKE_CURRENT_SOURCE_DIR}/invalid/*.prm)
+foreach(_prm ${_invalid_files})
+  get_filename_component(_name ${_prm} NAME_WE)
+  add_test(NAME invalid/${_name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dilatant> -DPRM=${_prm}
+            -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/invalid/${_name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_rejected.cmake)
+endforeach()
+
+# The same scene on 1 and 2 ranks writes the same statistics table.
+find_program(NUMDIFF_EXECUTABLE numdiff)
+add_test(NAME mpi/statistics_agree_on_1_and_2_ranks
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dilatant>
+          -DMPIEXEC=${DEAL_II_MPIEXEC} -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+          -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/app/tank_with_outlet.prm
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/mpi/statistics_agree
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/compare_ranks.cmake)

@@ -67,6 +67,8 @@ namespace dilatant
     std::string output_directory;
     std::string expanded_parameters_prm;
     std::string expanded_parameters_json;
+    /** Solid volume at t = 0, the reference of the conservation check. */
+    double initial_solid_volume = 0;
 
     TankGeometry<dim>  geometry;
     MeshRefinement     mesh_refinement;
