@@ -2,6 +2,7 @@
 #include <dilatant/input_error.h>
 #include <dilatant/parameter_file.h>
 #include <dilatant/simulator.h>
+#include <dilatant/verification/flow_convergence_study.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -47,7 +48,16 @@ namespace dilatant
       }
 
     ParameterHandler prm;
+    prm.declare_entry("Program",
+                      "scene",
+                      Patterns::Selection("scene|flow convergence study"),
+                      "What a run does. 'scene': simulate the scene of this "
+                      "file. 'flow convergence study': solve the flow system "
+                      "for a manufactured solution on a sequence of meshes "
+                      "and print the errors and rates (subsection 'Flow "
+                      "convergence study').");
     Simulator<dim>::declare_parameters(prm);
+    FlowConvergenceStudy::declare_parameters(prm);
 
     if (!arguments.empty() && arguments[0] == "--print-parameters")
       {
@@ -81,6 +91,17 @@ namespace dilatant
     try
       {
         read_parameter_file(prm, filename);
+        if (prm.get("Program") == "flow convergence study")
+          {
+            FlowConvergenceStudy study(prm, comm, out);
+            if (validate_only)
+              {
+                say(out, "dilatant: '" + filename + "' is valid.\n");
+                return ExitCode::success;
+              }
+            study.run();
+            return ExitCode::success;
+          }
         Simulator<dim> simulator(prm, comm, out);
         simulator.check_output_directory();
         if (validate_only)

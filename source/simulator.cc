@@ -1,3 +1,4 @@
+#include <dilatant/discretization/flow_solver.h>
 #include <dilatant/output/output_directory.h>
 #include <dilatant/simulator.h>
 
@@ -32,6 +33,7 @@ namespace dilatant
     InitialState<dim>::declare_parameters(prm);
     TimeStepControl::declare_parameters(prm);
     FieldOutput<dim>::declare_parameters(prm);
+    FlowSolver::declare_parameters(prm);
   }
 
 

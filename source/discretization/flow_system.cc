@@ -1,8 +1,12 @@
 #include <dilatant/discretization/flow_system.h>
 
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
 
 namespace dilatant
 {
@@ -19,7 +23,8 @@ namespace dilatant
 
   template <int dim>
   void
-  FlowSystem<dim>::setup_dofs()
+  FlowSystem<dim>::setup_dofs(const ConstraintBuilder &boundary_constraints,
+                              const bool               fix_pressure_constant)
   {
     dof_handler.distribute_dofs(fe);
 
@@ -32,27 +37,191 @@ namespace dilatant
       }
     block_of_component[2 * dim] = pore_pressure;
     DoFRenumbering::component_wise(dof_handler, block_of_component);
-
     n_dofs_per_block =
       DoFTools::count_dofs_per_fe_block(dof_handler, block_of_component);
 
-    const IndexSet owned    = dof_handler.locally_owned_dofs();
-    IndexSet       relevant;
-    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-    owned_per_block.clear();
-    relevant_per_block.clear();
-    types::global_dof_index start = 0;
-    for (const auto n : n_dofs_per_block)
-      {
-        owned_per_block.push_back(owned.get_view(start, start + n));
-        relevant_per_block.push_back(relevant.get_view(start, start + n));
-        start += n;
-      }
+    owned_dofs = dof_handler.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
 
     constraints.clear();
-    constraints.reinit(relevant);
+    constraints.reinit(relevant_dofs);
     DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    if (boundary_constraints)
+      boundary_constraints(dof_handler, constraints);
+    if (fix_pressure_constant)
+      {
+        // The first pressure DoF; the level is set afterwards from the mean.
+        const types::global_dof_index first_pressure =
+          n_dofs_per_block[0] + n_dofs_per_block[1];
+        if (relevant_dofs.is_element(first_pressure) &&
+            !constraints.is_constrained(first_pressure))
+          constraints.add_line(first_pressure);
+      }
     constraints.close();
+
+    // Every block couples with every other, except pressure with pressure.
+    Table<2, DoFTools::Coupling> coupling(2 * dim + 1, 2 * dim + 1);
+    for (unsigned int i = 0; i < 2 * dim + 1; ++i)
+      for (unsigned int j = 0; j < 2 * dim + 1; ++j)
+        coupling[i][j] = (i == 2 * dim && j == 2 * dim) ? DoFTools::none :
+                                                            DoFTools::always;
+    const MPI_Comm comm = dof_handler.get_communicator();
+    TrilinosWrappers::SparsityPattern sparsity(owned_dofs,
+                                               owned_dofs,
+                                               relevant_dofs,
+                                               comm);
+    DoFTools::make_sparsity_pattern(dof_handler,
+                                    coupling,
+                                    sparsity,
+                                    constraints,
+                                    false,
+                                    Utilities::MPI::this_mpi_process(comm));
+    sparsity.compress();
+    matrix.reinit(sparsity);
+    rhs.reinit(owned_dofs, comm);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowSystem<dim>::assemble(const FlowCoefficientModel<dim> &model)
+  {
+    matrix = 0;
+    rhs    = 0;
+
+    const QGauss<dim> quadrature(fe.degree + 1);
+    FEValues<dim>     fe_values(fe,
+                            quadrature,
+                            update_values | update_gradients |
+                              update_quadrature_points | update_JxW_values);
+    const unsigned int n_q         = quadrature.size();
+    const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+
+    const FEValuesExtractors::Vector solid(0), fluid(dim);
+    const FEValuesExtractors::Scalar pressure(2 * dim);
+
+    FullMatrix<double>                   cell_matrix(dofs_per_cell, dofs_per_cell);
+    Vector<double>                       cell_rhs(dofs_per_cell);
+    std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
+    FlowCoefficients<dim>                c;
+    c.resize(n_q);
+
+    // Shape function values at one quadrature point.
+    std::vector<Tensor<1, dim>>          v_s(dofs_per_cell), v_f(dofs_per_cell);
+    std::vector<SymmetricTensor<2, dim>> e_s(dofs_per_cell), e_f(dofs_per_cell);
+    std::vector<double>                  div_s(dofs_per_cell), div_f(dofs_per_cell);
+    std::vector<double>                  q(dofs_per_cell);
+    std::vector<Tensor<1, dim>>          grad_q(dofs_per_cell);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          model.evaluate(cell, fe_values.get_quadrature_points(), c);
+          cell_matrix = 0;
+          cell_rhs    = 0;
+
+          for (unsigned int k = 0; k < n_q; ++k)
+            {
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                {
+                  v_s[i]    = fe_values[solid].value(i, k);
+                  v_f[i]    = fe_values[fluid].value(i, k);
+                  e_s[i]    = fe_values[solid].symmetric_gradient(i, k);
+                  e_f[i]    = fe_values[fluid].symmetric_gradient(i, k);
+                  div_s[i]  = fe_values[solid].divergence(i, k);
+                  div_f[i]  = fe_values[fluid].divergence(i, k);
+                  q[i]      = fe_values[pressure].value(i, k);
+                  grad_q[i] = fe_values[pressure].gradient(i, k);
+                }
+
+              const double          phi      = c.solid_fraction[k];
+              const Tensor<1, dim> &grad_phi = c.solid_fraction_gradient[k];
+              const double          eta_s    = c.solid_viscosity[k];
+              const double          eta_f    = c.fluid_viscosity[k];
+              const double          beta     = c.drag[k];
+              const double          m_s      = c.solid_mass[k];
+              const double          m_f      = c.fluid_mass[k];
+              const double          JxW      = fe_values.JxW(k);
+
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                {
+                  for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                    {
+                      // 2 eta S(u):grad v = 2 eta (e(u):e(v) - div u div v / 3)
+                      const double viscous =
+                        2 * eta_s * (e_s[j] * e_s[i] - div_s[j] * div_s[i] / 3) +
+                        2 * eta_f * (e_f[j] * e_f[i] - div_f[j] * div_f[i] / 3);
+                      const double inertia =
+                        m_s * (v_s[j] * v_s[i]) + m_f * (v_f[j] * v_f[i]);
+                      const double drag =
+                        beta * ((v_s[j] - v_f[j]) * (v_s[i] - v_f[i]));
+                      // phi grad p . v_s + (1-phi) grad p . v_f ...
+                      const double pressure_gradient =
+                        grad_q[j] * (phi * v_s[i] + (1 - phi) * v_f[i]);
+                      // ... and its adjoint, -q div(phi u_s + (1-phi) u_f).
+                      const double continuity =
+                        -q[i] * (phi * div_s[j] + grad_phi * v_s[j] +
+                                 (1 - phi) * div_f[j] - grad_phi * v_f[j]);
+                      cell_matrix(i, j) +=
+                        (viscous + inertia + drag + pressure_gradient +
+                         continuity) *
+                        JxW;
+                    }
+                  cell_rhs(i) += (c.solid_force[k] * v_s[i] +
+                                  c.fluid_force[k] * v_f[i] -
+                                  c.mass_source[k] * q[i]) *
+                                 JxW;
+                }
+            }
+
+          cell->get_dof_indices(dof_indices);
+          constraints.distribute_local_to_global(
+            cell_matrix, cell_rhs, dof_indices, matrix, rhs);
+        }
+    matrix.compress(VectorOperation::add);
+    rhs.compress(VectorOperation::add);
+  }
+
+
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector
+  FlowSystem<dim>::make_owned_vector() const
+  {
+    return TrilinosWrappers::MPI::Vector(owned_dofs,
+                                         dof_handler.get_communicator());
+  }
+
+
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector
+  FlowSystem<dim>::make_ghosted_vector() const
+  {
+    return TrilinosWrappers::MPI::Vector(owned_dofs,
+                                         relevant_dofs,
+                                         dof_handler.get_communicator());
+  }
+
+
+
+  template <int dim>
+  void
+  FlowSystem<dim>::set_pressure_mean(TrilinosWrappers::MPI::Vector &solution,
+                                     const double                   mean) const
+  {
+    TrilinosWrappers::MPI::Vector ghosted = make_ghosted_vector();
+    ghosted                               = solution;
+    const double current = VectorTools::compute_mean_value(
+      dof_handler, QGauss<dim>(fe.degree + 1), ghosted, 2 * dim);
+    const types::global_dof_index first_pressure =
+      n_dofs_per_block[0] + n_dofs_per_block[1];
+    for (const auto index : owned_dofs)
+      if (index >= first_pressure)
+        solution[index] += mean - current;
+    solution.compress(VectorOperation::insert);
   }
 
   template class FlowSystem<2>;

@@ -1,0 +1,72 @@
+#ifndef dilatant_discretization_flow_coefficients_h
+#define dilatant_discretization_flow_coefficients_h
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/grid/tria.h>
+
+#include <vector>
+
+namespace dilatant
+{
+  /**
+   * Everything the two-phase flow equations need at the quadrature points of
+   * one cell. The flow system does not know where these come from: closures
+   * of the granular model in a scene, exact formulas in a verification.
+   *
+   * Solid:  m_s u_s - div(2 eta_s S(u_s)) + phi grad p + beta (u_s - u_f) = f_s
+   * Fluid:  m_f u_f - div(2 eta_f S(u_f)) + (1-phi) grad p + beta (u_f - u_s) = f_f
+   * Mixture continuity: div(phi u_s + (1-phi) u_f) = g
+   * with S(u) = sym grad u - (1/3) div u I the deviatoric strain rate.
+   */
+  template <int dim>
+  struct FlowCoefficients
+  {
+    void
+    resize(const unsigned int n_points)
+    {
+      solid_fraction.resize(n_points);
+      solid_fraction_gradient.resize(n_points);
+      solid_viscosity.resize(n_points);
+      fluid_viscosity.resize(n_points);
+      drag.resize(n_points);
+      solid_mass.resize(n_points);
+      fluid_mass.resize(n_points);
+      solid_force.resize(n_points);
+      fluid_force.resize(n_points);
+      mass_source.resize(n_points);
+    }
+
+    /** phi and its gradient (units: none, 1/m). */
+    std::vector<double>                 solid_fraction;
+    std::vector<dealii::Tensor<1, dim>> solid_fraction_gradient;
+    /** Dynamic viscosities eta_s, eta_f of the phase stresses (Pa s). */
+    std::vector<double> solid_viscosity;
+    std::vector<double> fluid_viscosity;
+    /** Drag coefficient beta (kg m^-3 s^-1). */
+    std::vector<double> drag;
+    /** Implicit inertia m_s, m_f (kg m^-3 s^-1), e.g. rho_s phi / dt; 0 steady. */
+    std::vector<double> solid_mass;
+    std::vector<double> fluid_mass;
+    /** Right-hand sides f_s, f_f (N m^-3): weight, old-time inertia, sources. */
+    std::vector<dealii::Tensor<1, dim>> solid_force;
+    std::vector<dealii::Tensor<1, dim>> fluid_force;
+    /** Volume source g of the mixture continuity (1/s); 0 in physics. */
+    std::vector<double> mass_source;
+  };
+
+  /** Fills FlowCoefficients on a cell. */
+  template <int dim>
+  class FlowCoefficientModel
+  {
+  public:
+    virtual ~FlowCoefficientModel() = default;
+
+    virtual void
+    evaluate(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+             const std::vector<dealii::Point<dim>> &points,
+             FlowCoefficients<dim>                 &coefficients) const = 0;
+  };
+} // namespace dilatant
+
+#endif
