@@ -7,6 +7,9 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <functional>
+#include <memory>
+
 namespace dilatant
 {
   using namespace dealii;
@@ -91,25 +94,26 @@ namespace dilatant
     try
       {
         read_parameter_file(prm, filename);
+        // Constructing a program parses and checks every entry it reads;
+        // only run() writes anything.
+        std::function<void()> run;
+        std::unique_ptr<FlowConvergenceStudy> study;
+        std::unique_ptr<Simulator<dim>>       simulator;
         if (prm.get("Program") == "flow convergence study")
           {
-            FlowConvergenceStudy study(prm, comm, out);
-            if (validate_only)
-              {
-                say(out, "dilatant: '" + filename + "' is valid.\n");
-                return ExitCode::success;
-              }
-            study.run();
-            return ExitCode::success;
+            study = std::make_unique<FlowConvergenceStudy>(prm, comm, out);
+            run   = [&study]() { study->run(); };
           }
-        Simulator<dim> simulator(prm, comm, out);
-        simulator.check_output_directory();
-        if (validate_only)
+        else
           {
-            say(out, "dilatant: '" + filename + "' is valid.\n");
-            return ExitCode::success;
+            simulator = std::make_unique<Simulator<dim>>(prm, comm, out);
+            simulator->check_output_directory();
+            run = [&simulator]() { simulator->run(); };
           }
-        simulator.run();
+        if (validate_only)
+          say(out, "dilatant: '" + filename + "' is valid.\n");
+        else
+          run();
         return ExitCode::success;
       }
     catch (const InputError &error)
