@@ -79,7 +79,6 @@ namespace dilatant
                                    std::to_string(infog1) + ".");
         workspace_increase *= 4;
       }
-    report.factorised = true;
 
     TrilinosWrappers::MPI::Vector residual(b);
     A.vmult(residual, x);

@@ -9,12 +9,10 @@
 
 namespace dilatant
 {
-  /** What a solve did: the solver, its iterations and the final residual. */
+  /** What a solve did: the solver and the final relative residual. */
   struct SolverReport
   {
     std::string  solver;
-    unsigned int iterations    = 0;
-    bool         factorised    = false;
     double       relative_residual = 0;
   };
 
