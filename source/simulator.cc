@@ -4,9 +4,12 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
+#include <dilatant/input_error.h>
 
 #include <fstream>
+#include <cmath>
 #include <iomanip>
 #include <limits>
 #include <numeric>
@@ -33,7 +36,10 @@ namespace dilatant
     InitialState<dim>::declare_parameters(prm);
     TimeStepControl::declare_parameters(prm);
     FieldOutput<dim>::declare_parameters(prm);
+    BoundaryConditions<dim>::declare_parameters(prm);
+    TwoPhaseFlow<dim>::declare_parameters(prm);
     FlowSolver::declare_parameters(prm);
+    ReferenceSolution<dim>::declare_parameters(prm);
   }
 
 
@@ -54,6 +60,11 @@ namespace dilatant
     initial_state.parse_parameters(prm);
     time_step_control.parse_parameters(prm);
     field_output.parse_parameters(prm);
+    initial_state.check_range(geometry);
+    boundary_conditions.parse_parameters(prm, geometry.outlet_wall);
+    two_phase_flow.parse_parameters(prm);
+    flow_solver.parse_parameters(prm);
+    reference_solution.parse_parameters(prm);
 
     std::ostringstream prm_text, json_text;
     prm.print_parameters(prm_text, ParameterHandler::PRM);
@@ -80,7 +91,15 @@ namespace dilatant
     geometry.create_coarse_mesh(triangulation);
     triangulation.refine_global(mesh_refinement.initial_global_refinement);
 
-    flow_system.setup_dofs();
+    flow_system.setup_dofs(
+      [this](const DoFHandler<dim> &dofs, AffineConstraints<double> &c) {
+        boundary_conditions.make_flow_constraints(dofs, c, 0.);
+      },
+      !boundary_conditions.pressure_is_prescribed());
+    flow_solution = flow_system.make_owned_vector();
+    flow_old      = flow_system.make_ghosted_vector();
+    flow_older    = flow_system.make_ghosted_vector();
+    flow_solver.clear();
     transport_system.setup_dofs();
     transport_system.interpolate_solid_fraction(
       typename InitialState<dim>::SolidFraction(initial_state, geometry));
@@ -124,30 +143,195 @@ namespace dilatant
 
 
   template <int dim>
+  typename Simulator<dim>::FlowStepReport
+  Simulator<dim>::solve_flow(const unsigned int step,
+                             const double       time,
+                             const double       step_size,
+                             const double       previous_step_size)
+  {
+    const bool pin_pressure = !boundary_conditions.pressure_is_prescribed();
+    flow_system.update_constraints(
+      [this, time](const DoFHandler<dim> &dofs, AffineConstraints<double> &c) {
+        boundary_conditions.make_flow_constraints(dofs, c, time);
+      },
+      pin_pressure);
+    const AffineConstraints<double> &constraints = flow_system.get_constraints();
+
+    // The first iterate is the last solution with the new boundary values.
+    TrilinosWrappers::MPI::Vector iterate = flow_solution;
+    constraints.distribute(iterate);
+    TrilinosWrappers::MPI::Vector ghosted_iterate =
+      flow_system.make_ghosted_vector();
+    ghosted_iterate = iterate;
+
+    typename TwoPhaseFlow<dim>::State state;
+    state.solid_fraction_dofs = &transport_system.get_dof_handler();
+    state.solid_fraction      = &transport_system.solid_fraction();
+    state.flow_dofs           = &flow_system.get_dof_handler();
+    state.iterate             = &ghosted_iterate;
+    state.old                 = &flow_old;
+    state.older               = &flow_older;
+    state.time                = time;
+    state.step_size           = step_size;
+    state.bdf = two_phase_flow.bdf_weights(step_size, previous_step_size, step);
+
+    const bool block_preconditioner = flow_solver.needs_block_preconditioner();
+    const std::vector<std::vector<bool>> constant_modes =
+      block_preconditioner ? flow_system.constant_modes() :
+                             std::vector<std::vector<bool>>();
+
+    FlowStepReport report;
+    report.solved = true;
+    const unsigned int max_iterations = two_phase_flow.max_nonlinear_iterations;
+    for (unsigned int k = 0;; ++k)
+      {
+        const auto coefficients = two_phase_flow.coefficients(state);
+        flow_system.assemble(*coefficients, block_preconditioner);
+        const auto &A = flow_system.get_matrix();
+        const auto &b = flow_system.get_rhs();
+
+        // Picard converged when the latest iterate solves the system
+        // assembled with it.
+        if (k > 0)
+          {
+            // Rows of constrained DoFs only hold the constraint (their
+            // values are set by distribute()): leave them out.
+            TrilinosWrappers::MPI::Vector Au(b);
+            A.vmult(Au, iterate);
+            TrilinosWrappers::MPI::Vector residual(Au);
+            residual -= b;
+            TrilinosWrappers::MPI::Vector b_free(b);
+            constraints.set_zero(residual);
+            constraints.set_zero(Au);
+            constraints.set_zero(b_free);
+            const double scale = std::max(b_free.l2_norm(), Au.l2_norm());
+            if (!two_phase_flow.is_nonlinear() ||
+                residual.l2_norm() <=
+                  two_phase_flow.nonlinear_tolerance * scale)
+              break;
+            if (k == max_iterations)
+              throw std::runtime_error(
+                "the Picard iterations of the flow at t = " +
+                format_number(time) + " s did not converge in " +
+                std::to_string(max_iterations) +
+                " iterations (relative residual " +
+                format_number(residual.l2_norm() / scale) +
+                "); see 'Two-phase flow/Maximum nonlinear iterations'.");
+          }
+
+        const SolverReport solve = flow_solver.solve(
+          A,
+          iterate,
+          b,
+          block_preconditioner ? &flow_system.get_block_preconditioner() :
+                                 nullptr,
+          constant_modes);
+        constraints.distribute(iterate);
+        ghosted_iterate = iterate;
+        ++report.nonlinear_iterations;
+        report.linear_iterations += solve.iterations;
+        report.factorizations += solve.factorised ? 1 : 0;
+        report.solver = solve.solver;
+        if (!std::isfinite(iterate.l2_norm()))
+          throw std::runtime_error("the flow solution at t = " +
+                                   format_number(time) +
+                                   " s is not finite.");
+      }
+
+    flow_solution = iterate;
+    return report;
+  }
+
+
+
+  namespace
+  {
+    /** Largest |u_s| and |u_f| at the velocity nodes. */
+    template <int dim>
+    std::pair<double, double>
+    max_speeds(const DoFHandler<dim>               &dof_handler,
+               const TrilinosWrappers::MPI::Vector &solution)
+    {
+      const Quadrature<dim> nodes(
+        dof_handler.get_fe().base_element(0).get_unit_support_points());
+      FEValues<dim> fe_values(dof_handler.get_fe(), nodes, update_values);
+      std::vector<Tensor<1, dim>>      u(nodes.size());
+      const FEValuesExtractors::Vector solid(0), fluid(dim);
+      double                           speed[2] = {0, 0};
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[solid].get_function_values(solution, u);
+            for (const auto &v : u)
+              speed[0] = std::max(speed[0], v.norm());
+            fe_values[fluid].get_function_values(solution, u);
+            for (const auto &v : u)
+              speed[1] = std::max(speed[1], v.norm());
+          }
+      const MPI_Comm comm = dof_handler.get_communicator();
+      return {Utilities::MPI::max(speed[0], comm),
+              Utilities::MPI::max(speed[1], comm)};
+    }
+  } // namespace
+
+
+
+  template <int dim>
   void
-  Simulator<dim>::record_step(const unsigned int step,
-                              const double       time,
-                              const double       step_size,
-                              const bool         last_step)
+  Simulator<dim>::record_step(const unsigned int    step,
+                              const double          time,
+                              const double          step_size,
+                              const bool            last_step,
+                              const FlowStepReport &flow)
   {
     const double solid_volume = transport_system.solid_volume();
     if (step == 0)
       initial_solid_volume = solid_volume;
 
+    // The pressure a user sees: zero mean when no boundary sets its level.
+    TrilinosWrappers::MPI::Vector shown = flow_solution;
+    if (!boundary_conditions.pressure_is_prescribed())
+      flow_system.set_pressure_mean(shown, 0.);
+    TrilinosWrappers::MPI::Vector flow_fields = flow_system.make_ghosted_vector();
+    flow_fields = shown;
+    const auto speeds =
+      max_speeds(flow_system.get_dof_handler(), flow_fields);
+
     std::string fields_file = "-";
     if (field_output.due(time, last_step))
       {
         DataOut<dim> data_out;
+        data_out.attach_triangulation(triangulation);
         data_out.add_data_vector(transport_system.get_dof_handler(),
                                  transport_system.solid_fraction(),
                                  "solid_fraction");
+        std::vector<std::string> names(dim, "solid_velocity");
+        names.insert(names.end(), dim, "fluid_velocity");
+        names.push_back("pore_pressure");
+        std::vector<DataComponentInterpretation::DataComponentInterpretation>
+          interpretation(2 * dim,
+                         DataComponentInterpretation::component_is_part_of_vector);
+        interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+        // As a block vector: deal.II 9.4 cannot make the output copy of a
+        // vector whose owned DoFs are not contiguous on 2+ ranks (it hangs
+        // in the index-owner exchange); each block's are.
+        data_out.add_data_vector(flow_system.get_dof_handler(),
+                                 flow_system.make_ghosted_block_vector(shown),
+                                 names,
+                                 interpretation);
         Vector<float> subdomain(triangulation.n_active_cells());
         subdomain = triangulation.locally_owned_subdomain();
-        data_out.attach_triangulation(triangulation);
         data_out.add_data_vector(subdomain, "subdomain");
-        data_out.build_patches();
+        data_out.build_patches(2);
         fields_file = field_output.write(data_out, time);
       }
+
+    ReferenceErrors errors;
+    if (reference_solution.enabled())
+      errors = reference_solution.errors(flow_system.get_dof_handler(),
+                                         flow_fields,
+                                         time);
 
     statistics.add("Time step number", static_cast<unsigned long long>(step));
     statistics.add("Time (s)", time);
@@ -160,6 +344,20 @@ namespace dilatant
                    static_cast<unsigned long long>(std::accumulate(
                      blocks.begin(), blocks.end(), types::global_dof_index(0))));
     statistics.add("Solid volume per unit width (m^2)", solid_volume);
+    statistics.add("Picard iterations",
+                   static_cast<unsigned long long>(flow.nonlinear_iterations));
+    statistics.add("Linear solver iterations",
+                   static_cast<unsigned long long>(flow.linear_iterations));
+    statistics.add("MUMPS factorizations",
+                   static_cast<unsigned long long>(flow.factorizations));
+    statistics.add("Max solid speed (m/s)", speeds.first);
+    statistics.add("Max fluid speed (m/s)", speeds.second);
+    if (reference_solution.enabled())
+      {
+        statistics.add("Solid velocity error (scaled)", errors.solid_velocity);
+        statistics.add("Fluid velocity error (scaled)", errors.fluid_velocity);
+        statistics.add("Pore pressure error (scaled)", errors.pore_pressure);
+      }
     statistics.add("Field output file", fields_file);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       statistics.write(output_directory + "/statistics");
@@ -174,6 +372,25 @@ namespace dilatant
     if (fields_file != "-")
       log << "  -> " << fields_file;
     log << std::endl;
+    if (flow.solved)
+      {
+        log << "      flow: " << flow.nonlinear_iterations << " Picard, "
+            << flow.solver;
+        if (flow.solver != "MUMPS")
+          log << " " << flow.linear_iterations << " iterations";
+        log << ", " << flow.factorizations << " factorizations"
+            << std::scientific << std::setprecision(4)
+            << "; max |u_s| = " << speeds.first
+            << " m/s, max |u_f| = " << speeds.second << " m/s"
+            << std::defaultfloat << std::endl;
+      }
+    if (reference_solution.enabled())
+      log << "      reference: scaled errors u_s " << std::scientific
+          << std::setprecision(2) << errors.solid_velocity << ", u_f "
+          << errors.fluid_velocity << ", p " << errors.pore_pressure
+          << std::defaultfloat << (errors.within_tolerance ? ", within" :
+                                                               ", ABOVE")
+          << " tolerance " << reference_solution.tolerance << std::endl;
   }
 
 
@@ -198,14 +415,27 @@ namespace dilatant
 
     double       time = 0;
     unsigned int step = 0;
-    record_step(step, time, 0., time_step_control.finished(time));
+    // Without inertia the flow is an instantaneous balance, defined at
+    // t = 0 too; with inertia it starts from rest.
+    FlowStepReport flow;
+    if (two_phase_flow.inertia == Inertia::off)
+      flow = solve_flow(0, time, 0., 0.);
+    record_step(step, time, 0., time_step_control.finished(time), flow);
+
+    double previous_step_size = 0;
     while (!time_step_control.finished(time))
       {
         const double step_size = time_step_control.next_step_size(time);
-        // The physics of a step (transport, closures, flow) comes here.
+        // Transport and closures come here; phi is fixed for now.
+        flow_older = flow_old;
+        flow_old   = flow_solution;
+        flow       = solve_flow(step + 1, time + step_size, step_size,
+                          previous_step_size);
         time += step_size;
         ++step;
-        record_step(step, time, step_size, time_step_control.finished(time));
+        previous_step_size = step_size;
+        record_step(step, time, step_size, time_step_control.finished(time),
+                    flow);
       }
     log << "Run finished at t = " << time << " s after " << step
         << " steps; output in '" << output_directory << "'." << std::endl;

@@ -1,14 +1,18 @@
 #ifndef dilatant_simulator_h
 #define dilatant_simulator_h
 
+#include <dilatant/discretization/flow_solver.h>
 #include <dilatant/discretization/flow_system.h>
 #include <dilatant/discretization/time_step_control.h>
 #include <dilatant/discretization/transport_system.h>
 #include <dilatant/mesh/refinement.h>
 #include <dilatant/mesh/tank_geometry.h>
 #include <dilatant/output/field_output.h>
+#include <dilatant/output/reference_solution.h>
 #include <dilatant/output/statistics.h>
+#include <dilatant/scene/boundary_conditions.h>
 #include <dilatant/scene/initial_state.h>
+#include <dilatant/scene/two_phase_flow.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -54,12 +58,34 @@ namespace dilatant
     void
     print_mesh_summary();
 
+    /** What the flow solve of one step did. */
+    struct FlowStepReport
+    {
+      bool         solved               = false;
+      unsigned int nonlinear_iterations = 0;
+      unsigned int linear_iterations    = 0;
+      unsigned int factorizations       = 0;
+      std::string  solver;
+    };
+
+    /**
+     * Solve the flow at @p time (the end of a step of size @p step_size)
+     * by Picard iterations from the last solution; throws
+     * std::runtime_error if they do not converge.
+     */
+    FlowStepReport
+    solve_flow(const unsigned int step,
+               const double       time,
+               const double       step_size,
+               const double       previous_step_size);
+
     /** Add the step's row to the statistics, print it, write field output. */
     void
-    record_step(const unsigned int step,
-                const double       time,
-                const double       step_size,
-                const bool         last_step);
+    record_step(const unsigned int    step,
+                const double          time,
+                const double          step_size,
+                const bool            last_step,
+                const FlowStepReport &flow);
 
     MPI_Comm                 comm;
     dealii::ConditionalOStream log;
@@ -74,12 +100,25 @@ namespace dilatant
     MeshRefinement     mesh_refinement;
     InitialState<dim>  initial_state;
     TimeStepControl    time_step_control;
+    BoundaryConditions<dim> boundary_conditions;
+    TwoPhaseFlow<dim>  two_phase_flow;
+    FlowSolver         flow_solver;
+    ReferenceSolution<dim> reference_solution;
     FieldOutput<dim>   field_output;
     Statistics         statistics;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
     FlowSystem<dim>                                   flow_system;
     TransportSystem<dim>                              transport_system;
+
+    /**
+     * Flow solution [u_s | u_f | p] of the last step, owned entries, with
+     * the pressure in the gauge of the solver (pinned DoF when no boundary
+     * sets the level), and the two before it (ghosted) for BDF.
+     */
+    dealii::TrilinosWrappers::MPI::Vector flow_solution;
+    dealii::TrilinosWrappers::MPI::Vector flow_old;
+    dealii::TrilinosWrappers::MPI::Vector flow_older;
   };
 } // namespace dilatant
 

@@ -43,6 +43,39 @@ namespace dilatant
     owned_dofs = dof_handler.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
 
+    make_constraints(boundary_constraints, fix_pressure_constant);
+
+    // Every component couples with every other. The system has no
+    // pressure-pressure entries, but the block preconditioner (same
+    // pattern) does; MUMPS skips the explicit zeros cheaply.
+    Table<2, DoFTools::Coupling> coupling(2 * dim + 1, 2 * dim + 1);
+    for (unsigned int i = 0; i < 2 * dim + 1; ++i)
+      for (unsigned int j = 0; j < 2 * dim + 1; ++j)
+        coupling[i][j] = DoFTools::always;
+    const MPI_Comm comm = dof_handler.get_communicator();
+    TrilinosWrappers::SparsityPattern sparsity(owned_dofs,
+                                               owned_dofs,
+                                               relevant_dofs,
+                                               comm);
+    DoFTools::make_sparsity_pattern(dof_handler,
+                                    coupling,
+                                    sparsity,
+                                    constraints,
+                                    false,
+                                    Utilities::MPI::this_mpi_process(comm));
+    sparsity.compress();
+    matrix.reinit(sparsity);
+    preconditioner_matrix.clear();
+    rhs.reinit(owned_dofs, comm);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowSystem<dim>::make_constraints(const ConstraintBuilder &boundary_constraints,
+                                    const bool fix_pressure_constant)
+  {
     constraints.clear();
     constraints.reinit(relevant_dofs);
     DoFTools::make_hanging_node_constraints(dof_handler, constraints);
@@ -59,38 +92,45 @@ namespace dilatant
       }
     constraints.close();
 
-    // Every block couples with every other, except pressure with pressure.
-    Table<2, DoFTools::Coupling> coupling(2 * dim + 1, 2 * dim + 1);
-    for (unsigned int i = 0; i < 2 * dim + 1; ++i)
-      for (unsigned int j = 0; j < 2 * dim + 1; ++j)
-        coupling[i][j] = (i == 2 * dim && j == 2 * dim) ? DoFTools::none :
-                                                            DoFTools::always;
-    const MPI_Comm comm = dof_handler.get_communicator();
-    TrilinosWrappers::SparsityPattern sparsity(owned_dofs,
-                                               owned_dofs,
-                                               relevant_dofs,
-                                               comm);
-    DoFTools::make_sparsity_pattern(dof_handler,
-                                    coupling,
-                                    sparsity,
-                                    constraints,
-                                    false,
-                                    Utilities::MPI::this_mpi_process(comm));
-    sparsity.compress();
-    matrix.reinit(sparsity);
-    rhs.reinit(owned_dofs, comm);
   }
 
 
 
   template <int dim>
   void
-  FlowSystem<dim>::assemble(const FlowCoefficientModel<dim> &model)
+  FlowSystem<dim>::update_constraints(
+    const ConstraintBuilder &boundary_constraints,
+    const bool               fix_pressure_constant)
+  {
+    make_constraints(boundary_constraints, fix_pressure_constant);
+  }
+
+
+
+  template <int dim>
+  Quadrature<dim>
+  FlowSystem<dim>::quadrature()
+  {
+    return QGauss<dim>(3);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowSystem<dim>::assemble(const FlowCoefficientModel<dim> &model,
+                            const bool block_preconditioner)
   {
     matrix = 0;
     rhs    = 0;
+    if (block_preconditioner)
+      {
+        if (preconditioner_matrix.m() != matrix.m())
+          preconditioner_matrix.reinit(matrix);
+        preconditioner_matrix = 0;
+      }
 
-    const QGauss<dim> quadrature(fe.degree + 1);
+    const Quadrature<dim> quadrature = FlowSystem<dim>::quadrature();
     FEValues<dim>     fe_values(fe,
                             quadrature,
                             update_values | update_gradients |
@@ -102,6 +142,7 @@ namespace dilatant
     const FEValuesExtractors::Scalar pressure(2 * dim);
 
     FullMatrix<double>                   cell_matrix(dofs_per_cell, dofs_per_cell);
+    FullMatrix<double> cell_preconditioner(dofs_per_cell, dofs_per_cell);
     Vector<double>                       cell_rhs(dofs_per_cell);
     std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
     FlowCoefficients<dim>                c;
@@ -113,6 +154,8 @@ namespace dilatant
     std::vector<double>                  div_s(dofs_per_cell), div_f(dofs_per_cell);
     std::vector<double>                  q(dofs_per_cell);
     std::vector<Tensor<1, dim>>          grad_q(dofs_per_cell);
+    std::vector<Tensor<2, dim>>          grad_v_s(dofs_per_cell),
+      grad_v_f(dofs_per_cell);
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -121,6 +164,8 @@ namespace dilatant
           model.evaluate(cell, fe_values.get_quadrature_points(), c);
           cell_matrix = 0;
           cell_rhs    = 0;
+          cell_preconditioner = 0;
+          const double h = cell->diameter() / std::sqrt(double(dim));
 
           for (unsigned int k = 0; k < n_q; ++k)
             {
@@ -134,6 +179,11 @@ namespace dilatant
                   div_f[i]  = fe_values[fluid].divergence(i, k);
                   q[i]      = fe_values[pressure].value(i, k);
                   grad_q[i] = fe_values[pressure].gradient(i, k);
+                  if (c.advection)
+                    {
+                      grad_v_s[i] = fe_values[solid].gradient(i, k);
+                      grad_v_f[i] = fe_values[fluid].gradient(i, k);
+                    }
                 }
 
               const double          phi      = c.solid_fraction[k];
@@ -164,10 +214,29 @@ namespace dilatant
                       const double continuity =
                         -q[i] * (phi * div_s[j] + grad_phi * v_s[j] +
                                  (1 - phi) * div_f[j] - grad_phi * v_f[j]);
+                      // Picard convection (a.grad) u . v of each phase.
+                      const double convection =
+                        c.advection ?
+                          (grad_v_s[j] * c.solid_advection[k]) * v_s[i] +
+                            (grad_v_f[j] * c.fluid_advection[k]) * v_f[i] :
+                          0.;
                       cell_matrix(i, j) +=
                         (viscous + inertia + drag + pressure_gradient +
-                         continuity) *
+                         continuity + convection) *
                         JxW;
+                      if (block_preconditioner)
+                        {
+                          const double darcy =
+                            (1 - phi) * (1 - phi) /
+                            (beta + (eta_s + eta_f) / (h * h));
+                          const double mass =
+                            phi * phi / eta_s + (1 - phi) * (1 - phi) / eta_f;
+                          cell_preconditioner(i, j) +=
+                            (viscous + inertia + drag + convection +
+                             mass * q[j] * q[i] +
+                             darcy * (grad_q[j] * grad_q[i])) *
+                            JxW;
+                        }
                     }
                   cell_rhs(i) += (c.solid_force[k] * v_s[i] +
                                   c.fluid_force[k] * v_f[i] -
@@ -179,9 +248,28 @@ namespace dilatant
           cell->get_dof_indices(dof_indices);
           constraints.distribute_local_to_global(
             cell_matrix, cell_rhs, dof_indices, matrix, rhs);
+          if (block_preconditioner)
+            constraints.distribute_local_to_global(cell_preconditioner,
+                                                   dof_indices,
+                                                   preconditioner_matrix);
         }
+    if (block_preconditioner)
+      preconditioner_matrix.compress(VectorOperation::add);
     matrix.compress(VectorOperation::add);
     rhs.compress(VectorOperation::add);
+  }
+
+
+
+  template <int dim>
+  std::vector<std::vector<bool>>
+  FlowSystem<dim>::constant_modes() const
+  {
+    std::vector<std::vector<bool>> modes;
+    DoFTools::extract_constant_modes(dof_handler,
+                                     ComponentMask(2 * dim + 1, true),
+                                     modes);
+    return modes;
   }
 
 
@@ -203,6 +291,37 @@ namespace dilatant
     return TrilinosWrappers::MPI::Vector(owned_dofs,
                                          relevant_dofs,
                                          dof_handler.get_communicator());
+  }
+
+
+
+  template <int dim>
+  TrilinosWrappers::MPI::BlockVector
+  FlowSystem<dim>::make_ghosted_block_vector(
+    const TrilinosWrappers::MPI::Vector &v) const
+  {
+    std::vector<IndexSet> owned(3), relevant(3);
+    types::global_dof_index start = 0;
+    for (unsigned int b = 0; b < 3; ++b)
+      {
+        const types::global_dof_index end = start + n_dofs_per_block[b];
+        owned[b]    = owned_dofs.get_view(start, end);
+        relevant[b] = relevant_dofs.get_view(start, end);
+        start       = end;
+      }
+    const MPI_Comm                     comm = dof_handler.get_communicator();
+    TrilinosWrappers::MPI::BlockVector owned_blocks(owned, comm);
+    start = 0;
+    for (unsigned int b = 0; b < 3; ++b)
+      {
+        for (const auto i : owned[b])
+          owned_blocks.block(b)[i] = v[start + i];
+        start += n_dofs_per_block[b];
+      }
+    owned_blocks.compress(VectorOperation::insert);
+    TrilinosWrappers::MPI::BlockVector ghosted(owned, relevant, comm);
+    ghosted = owned_blocks;
+    return ghosted;
   }
 
 

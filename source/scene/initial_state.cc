@@ -18,6 +18,12 @@ namespace dilatant
                         "at gate removal; the fluid above and beside it is "
                         "clear (phi = 0). Must stay below random close "
                         "packing, 0.625. Units: none (volume fraction).");
+      prm.declare_entry("Solid fraction function",
+                        "",
+                        Patterns::Anything(),
+                        "If not empty: the initial solid fraction as a "
+                        "function of x and y (m), replacing the column (its "
+                        "values must lie in [0, 0.625)). Units: none.");
     }
     prm.leave_subsection();
   }
@@ -35,8 +41,57 @@ namespace dilatant
                     "Initial state/Column solid fraction",
                     prm.get("Column solid fraction"),
                     "it must be below random close packing, 0.625");
+      const std::string expression = prm.get("Solid fraction function");
+      solid_fraction_function.reset();
+      if (!expression.empty())
+        {
+          std::string problem;
+          try
+            {
+              solid_fraction_function = std::make_shared<FunctionParser<dim>>(1);
+              solid_fraction_function->initialize(
+                FunctionParser<dim>::default_variable_names(),
+                expression,
+                {{"pi", numbers::PI}});
+              solid_fraction_function->value(Point<dim>());
+            }
+          catch (const std::exception &e)
+            {
+              problem = e.what();
+            }
+          require_entry(problem.empty(),
+                        "Initial state/Solid fraction function",
+                        expression,
+                        "it must be an expression in x and y (and pi)");
+        }
     }
     prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  InitialState<dim>::check_range(const TankGeometry<dim> &geometry) const
+  {
+    if (!solid_fraction_function)
+      return;
+    // Sampled on a fine lattice of the tank (the mesh does not exist yet).
+    const unsigned int n = 200;
+    for (unsigned int i = 0; i <= n; ++i)
+      for (unsigned int j = 0; j <= n; ++j)
+        {
+          Point<dim> point;
+          point[0]         = geometry.tank_length * i / n;
+          point[dim - 1]   = geometry.tank_height * j / n;
+          const double phi = solid_fraction_function->value(point);
+          require_entry(phi >= 0 && phi < 0.625,
+                        "Initial state/Solid fraction function",
+                        "value " + format_number(phi) + " at (" +
+                          format_number(point[0]) + ", " +
+                          format_number(point[dim - 1]) + ")",
+                        "values must lie in [0, 0.625)");
+        }
   }
 
 
@@ -46,6 +101,8 @@ namespace dilatant
   InitialState<dim>::solid_fraction(const TankGeometry<dim> &geometry,
                                     const Point<dim>        &point) const
   {
+    if (solid_fraction_function)
+      return solid_fraction_function->value(point);
     return column_solid_fraction * geometry.column_indicator(point);
   }
 

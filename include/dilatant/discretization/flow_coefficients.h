@@ -14,8 +14,10 @@ namespace dilatant
    * one cell. The flow system does not know where these come from: closures
    * of the granular model in a scene, exact formulas in a verification.
    *
-   * Solid:  m_s u_s - div(2 eta_s S(u_s)) + phi grad p + beta (u_s - u_f) = f_s
-   * Fluid:  m_f u_f - div(2 eta_f S(u_f)) + (1-phi) grad p + beta (u_f - u_s) = f_f
+   * Solid:  m_s u_s + (a_s.grad) u_s - div(2 eta_s S(u_s)) + phi grad p
+   *           + beta (u_s - u_f) = f_s
+   * Fluid:  m_f u_f + (a_f.grad) u_f - div(2 eta_f S(u_f)) + (1-phi) grad p
+   *           + beta (u_f - u_s) = f_f
    * Mixture continuity: div(phi u_s + (1-phi) u_f) = g
    * with S(u) = sym grad u - (1/3) div u I the deviatoric strain rate.
    */
@@ -35,6 +37,8 @@ namespace dilatant
       solid_force.resize(n_points);
       fluid_force.resize(n_points);
       mass_source.resize(n_points);
+      solid_advection.resize(n_points);
+      fluid_advection.resize(n_points);
     }
 
     /** phi and its gradient (units: none, 1/m). */
@@ -53,6 +57,15 @@ namespace dilatant
     std::vector<dealii::Tensor<1, dim>> fluid_force;
     /** Volume source g of the mixture continuity (1/s); 0 in physics. */
     std::vector<double> mass_source;
+    /**
+     * Whether the convection terms are present, and their advecting mass
+     * fluxes a_s, a_f (kg m^-2 s^-1), e.g. rho_s phi u_s of the last Picard
+     * iterate. Set advection = false to skip them (the matrix stays
+     * symmetric).
+     */
+    bool                                advection = false;
+    std::vector<dealii::Tensor<1, dim>> solid_advection;
+    std::vector<dealii::Tensor<1, dim>> fluid_advection;
   };
 
   /** Fills FlowCoefficients on a cell. */

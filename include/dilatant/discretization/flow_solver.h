@@ -5,37 +5,80 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace dilatant
 {
-  /** What a solve did: the solver and the final relative residual. */
+  /** What a solve did. */
   struct SolverReport
   {
+    /** "MUMPS", "FGMRES/MUMPS" or "FGMRES/AMG". */
     std::string  solver;
+    /** Krylov iterations (0 for the direct solver). */
+    unsigned int iterations = 0;
+    /** Whether this solve computed a new MUMPS factorisation. */
+    bool         factorised = false;
     double       relative_residual = 0;
   };
 
   /**
-   * Linear solver of the monolithic flow system. "direct": a sparse LU
-   * factorisation by MUMPS through Trilinos Amesos, for every matrix.
+   * Linear solver of the monolithic flow system, from subsection
+   * "Flow solver":
+   *  - "direct": sparse LU factorisation by MUMPS (Trilinos Amesos) of every
+   *    matrix;
+   *  - "FGMRES with reused factorization": FGMRES preconditioned by the MUMPS
+   *    factorisation of an earlier matrix, refactorised when the iteration
+   *    count passes a threshold or the mesh changed;
+   *  - "FGMRES with block AMG" (experimental): FGMRES preconditioned by one
+   *    AMG V-cycle on a block-diagonal matrix (velocity block, pressure Schur
+   *    complement approximation), see doc/flow_solvers.md.
    */
   class FlowSolver
   {
   public:
+    FlowSolver();
+    ~FlowSolver();
+
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
     void
     parse_parameters(dealii::ParameterHandler &prm);
 
-    /** Solve A x = b; x holds owned entries only. */
+    /** Whether solve() needs the block-diagonal preconditioner matrix. */
+    bool
+    needs_block_preconditioner() const;
+
+    /**
+     * Solve A x = b; x holds owned entries only and is the initial guess of
+     * the iterative methods. @p block_preconditioner and @p constant_modes
+     * (per component, as DoFTools::extract_constant_modes gives them) are
+     * used by the block AMG method only. Throws std::runtime_error if the
+     * solve fails.
+     */
     SolverReport
     solve(const dealii::TrilinosWrappers::SparseMatrix &A,
           dealii::TrilinosWrappers::MPI::Vector        &x,
-          const dealii::TrilinosWrappers::MPI::Vector  &b);
+          const dealii::TrilinosWrappers::MPI::Vector  &b,
+          const dealii::TrilinosWrappers::SparseMatrix *block_preconditioner =
+            nullptr,
+          const std::vector<std::vector<bool>> &constant_modes = {});
 
-    std::string method = "direct";
+    /** Forget a kept factorisation (e.g. after the mesh changed). */
+    void
+    clear();
+
+    std::string  method                      = "direct";
+    double       relative_tolerance          = 1e-8;
+    unsigned int max_iterations              = 200;
+    unsigned int refactorization_threshold   = 20;
+
+  private:
+    class Factorization;
+    std::unique_ptr<Factorization> factorization;
+    bool                           refactorize_next = false;
   };
 } // namespace dilatant
 

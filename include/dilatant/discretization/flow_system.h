@@ -4,11 +4,13 @@
 #include <dilatant/discretization/flow_coefficients.h>
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <functional>
@@ -21,7 +23,8 @@ namespace dilatant
    * velocity u_f in Q2, excess pore pressure p in Q1 (Taylor-Hood), DoFs
    * numbered by block [u_s | u_f | p]. The equations are those of
    * FlowCoefficients; the pressure terms phi grad p and (1-phi) grad p are
-   * the adjoint of the mixture continuity, so the matrix is symmetric.
+   * the adjoint of the mixture continuity, so the matrix is symmetric unless
+   * convection is present.
    */
   template <int dim>
   class FlowSystem
@@ -51,9 +54,41 @@ namespace dilatant
     setup_dofs(const ConstraintBuilder &boundary_constraints = {},
                const bool               fix_pressure_constant = false);
 
-    /** Assemble matrix and right-hand side from @p model. */
+    /**
+     * Rebuild hanging-node and boundary constraints on the current DoFs,
+     * e.g. for boundary values at a new time. The constrained DoFs must be
+     * those of setup_dofs() (the sparsity pattern is kept).
+     */
     void
-    assemble(const FlowCoefficientModel<dim> &model);
+    update_constraints(const ConstraintBuilder &boundary_constraints,
+                       const bool               fix_pressure_constant);
+
+    /** The cell quadrature of the assembly (coefficient models use it). */
+    static dealii::Quadrature<dim>
+    quadrature();
+
+    /**
+     * Assemble matrix and right-hand side from @p model. With
+     * @p block_preconditioner, also the block-diagonal matrix of the AMG
+     * preconditioner: the velocity block of the system, no coupling to p,
+     * and in the pressure block the Schur complement approximation
+     *   (phi^2/eta_s + (1-phi)^2/eta_f) M_p + (1-phi)^2/(beta + eta/h^2) L_p
+     * (decoupled Stokes limit plus Darcy flow, the Darcy permeability capped
+     * at the cell scale h^2/eta, eta = eta_s + eta_f).
+     */
+    void
+    assemble(const FlowCoefficientModel<dim> &model,
+             const bool                       block_preconditioner = false);
+
+    const dealii::TrilinosWrappers::SparseMatrix &
+    get_block_preconditioner() const
+    {
+      return preconditioner_matrix;
+    }
+
+    /** Constant modes per component, for AMG. */
+    std::vector<std::vector<bool>>
+    constant_modes() const;
 
     const dealii::DoFHandler<dim> &
     get_dof_handler() const
@@ -106,6 +141,13 @@ namespace dilatant
     make_ghosted_vector() const;
 
     /**
+     * The owned vector @p v as a ghosted block vector [u_s | u_f | p], each
+     * block numbered from 0 with contiguous owned ranges.
+     */
+    dealii::TrilinosWrappers::MPI::BlockVector
+    make_ghosted_block_vector(const dealii::TrilinosWrappers::MPI::Vector &v) const;
+
+    /**
      * Shift the pressure of the owned vector @p solution by a constant so
      * that its mean over the domain is @p mean.
      */
@@ -114,6 +156,10 @@ namespace dilatant
                       const double                           mean) const;
 
   private:
+    void
+    make_constraints(const ConstraintBuilder &boundary_constraints,
+                     const bool               fix_pressure_constant);
+
     dealii::FESystem<dim>                        fe;
     dealii::DoFHandler<dim>                      dof_handler;
     std::vector<dealii::types::global_dof_index> n_dofs_per_block;
@@ -122,6 +168,7 @@ namespace dilatant
     dealii::AffineConstraints<double>            constraints;
 
     dealii::TrilinosWrappers::SparseMatrix matrix;
+    dealii::TrilinosWrappers::SparseMatrix preconditioner_matrix;
     dealii::TrilinosWrappers::MPI::Vector  rhs;
   };
 } // namespace dilatant

@@ -3,14 +3,18 @@
 
 #include <dilatant/mesh/tank_geometry.h>
 
+#include <memory>
+
 #include <deal.II/base/function.h>
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 
 namespace dilatant
 {
   /**
    * The state at gate removal (t = 0): a granular column of uniform solid
-   * fraction in clear fluid at rest.
+   * fraction in clear fluid at rest, or a solid fraction given as a function
+   * (verification scenes).
    */
   template <int dim>
   class InitialState
@@ -21,6 +25,10 @@ namespace dilatant
 
     void
     parse_parameters(dealii::ParameterHandler &prm);
+
+    /** Throws InputError if the function leaves [0, 0.625) in the tank. */
+    void
+    check_range(const TankGeometry<dim> &geometry) const;
 
     /** Solid volume fraction: phi_0 times the column indicator. */
     double
@@ -43,6 +51,9 @@ namespace dilatant
 
     /** phi_0, the solid fraction of the column. */
     double column_solid_fraction = 0;
+
+    /** A user function phi(x, y) that replaces the column, if given. */
+    std::shared_ptr<dealii::FunctionParser<dim>> solid_fraction_function;
   };
 } // namespace dilatant
 

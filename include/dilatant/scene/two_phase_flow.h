@@ -1,0 +1,99 @@
+#ifndef dilatant_scene_two_phase_flow_h
+#define dilatant_scene_two_phase_flow_h
+
+#include <dilatant/discretization/flow_coefficients.h>
+#include <dilatant/physics/clear_fluid.h>
+#include <dilatant/physics/drag.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <array>
+#include <memory>
+#include <string>
+
+namespace dilatant
+{
+  /** How the time derivative of the momentum equations is discretised. */
+  enum class Inertia
+  {
+    off,  // quasi-static: the momentum balances hold at every instant
+    bdf1, // backward Euler
+    bdf2  // second-order backward differences (variable step)
+  };
+
+  /**
+   * The two-phase flow equations of a scene with the solid fraction taken as
+   * a given field: materials, drag, gravity, viscosities, inertia and the
+   * clear-fluid regularisation. Produces the FlowCoefficients that the flow
+   * system assembles. Subsections "Materials", "Drag" and "Two-phase flow".
+   */
+  template <int dim>
+  class TwoPhaseFlow
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /** What the coefficients of one nonlinear iterate depend on. */
+    struct State
+    {
+      /** The solid fraction field (ghosted). */
+      const dealii::DoFHandler<dim>             *solid_fraction_dofs = nullptr;
+      const dealii::TrilinosWrappers::MPI::Vector *solid_fraction     = nullptr;
+      /** The flow DoFs and the current iterate, u^n and u^{n-1} (ghosted). */
+      const dealii::DoFHandler<dim>             *flow_dofs = nullptr;
+      const dealii::TrilinosWrappers::MPI::Vector *iterate   = nullptr;
+      const dealii::TrilinosWrappers::MPI::Vector *old       = nullptr;
+      const dealii::TrilinosWrappers::MPI::Vector *older     = nullptr;
+      /** New time t^{n+1} and step size (s). */
+      double time      = 0;
+      double step_size = 0;
+      /**
+       * BDF weights: du/dt = (a0 u^{n+1} + a1 u^n + a2 u^{n-1}) / dt;
+       * all zero without inertia.
+       */
+      std::array<double, 3> bdf = {{0, 0, 0}};
+    };
+
+    /** BDF weights for this step, from the current and previous step sizes. */
+    std::array<double, 3>
+    bdf_weights(const double       step_size,
+                const double       previous_step_size,
+                const unsigned int step_number) const;
+
+    /** The coefficient model for @p state (which must outlive it). */
+    std::unique_ptr<FlowCoefficientModel<dim>>
+    coefficients(const State &state) const;
+
+    /** Whether the coefficients depend on the velocities (Picard needed). */
+    bool
+    is_nonlinear() const;
+
+    double solid_density           = 2500;
+    double fluid_density           = 1010;
+    double fluid_kinematic_viscosity = 1.2e-5;
+    double gravity                 = 9.81;
+
+    physics::EngelundDrag             drag;
+    physics::ClearFluidRegularization clear_fluid;
+
+    Inertia inertia    = Inertia::off;
+    bool    convection = false;
+    /** "none" or "lithostatic" (see the entry's documentation). */
+    std::string solid_pressure = "none";
+
+    /** Solid viscosity eta_s(x, y, t) (Pa s). */
+    std::shared_ptr<dealii::FunctionParser<dim>> solid_viscosity;
+
+    unsigned int max_nonlinear_iterations = 20;
+    double       nonlinear_tolerance      = 1e-8;
+  };
+} // namespace dilatant
+
+#endif

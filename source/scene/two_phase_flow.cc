@@ -1,0 +1,380 @@
+#include <dilatant/discretization/flow_system.h>
+#include <dilatant/input_error.h>
+#include <dilatant/scene/two_phase_flow.h>
+
+#include <deal.II/fe/fe_values.h>
+
+namespace dilatant
+{
+  using namespace dealii;
+
+  template <int dim>
+  void
+  TwoPhaseFlow<dim>::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Materials");
+    {
+      prm.declare_entry("Solid density",
+                        "2500",
+                        Patterns::Double(0.),
+                        "Density rho_s of the grains. Units: kg/m^3.");
+      prm.declare_entry("Fluid density",
+                        "1010",
+                        Patterns::Double(0.),
+                        "Density rho_f of the pore fluid. Units: kg/m^3.");
+      prm.declare_entry("Fluid kinematic viscosity",
+                        "1.2e-5",
+                        Patterns::Double(0.),
+                        "Kinematic viscosity nu_f of the pore fluid. The "
+                        "fluid phase stress is 2 rho_f (1 - phi) nu_f S(u_f). "
+                        "Units: m^2/s.");
+      prm.declare_entry("Grain diameter",
+                        "225e-6",
+                        Patterns::Double(0.),
+                        "Mean grain diameter d. Units: m.");
+      prm.declare_entry("Gravitational acceleration",
+                        "9.81",
+                        Patterns::Double(0.),
+                        "Magnitude of gravity, which points in -y. Units: "
+                        "m/s^2.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Drag");
+    {
+      prm.declare_entry("Engelund alpha",
+                        "780",
+                        Patterns::Double(0.),
+                        "Laminar coefficient alpha_E of Engelund's law "
+                        "(780 smooth spheres ... 1500 angular grains). "
+                        "Units: none.");
+      prm.declare_entry("Engelund beta",
+                        "1.8",
+                        Patterns::Double(0.),
+                        "Turbulent coefficient beta_E of Engelund's law "
+                        "(1.8 smooth spheres ... 3.6 angular grains). Units: "
+                        "none.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Two-phase flow");
+    {
+      prm.declare_entry("Solid viscosity",
+                        "1e3",
+                        Patterns::Anything(),
+                        "Dynamic viscosity eta_s of the solid phase stress "
+                        "2 eta_s S(u_s), as a function of x, y (m) and t (s) "
+                        "(the granular rheology replaces it). Units: Pa s.");
+      prm.declare_entry("Inertia",
+                        "off",
+                        Patterns::Selection("off|BDF1|BDF2"),
+                        "Time derivative of the momentum equations: 'off' "
+                        "(quasi-static balance at every instant), 'BDF1' "
+                        "(backward Euler) or 'BDF2' (second-order backward "
+                        "differences with variable step; BDF1 on the first "
+                        "step).");
+      prm.declare_entry("Convection",
+                        "false",
+                        Patterns::Bool(),
+                        "Whether the momentum equations carry the convection "
+                        "rho phi (u.grad) u of each phase, linearised by "
+                        "Picard iterations. Needs Inertia other than 'off'.");
+      prm.declare_entry("Solid pressure",
+                        "none",
+                        Patterns::Selection("none|lithostatic"),
+                        "Stress that carries the buoyant weight of the "
+                        "grains until the granular rheology provides the "
+                        "contact pressure. 'none': the weight is carried by "
+                        "drag and viscous stress only. 'lithostatic': the "
+                        "solid pressure of a laterally uniform settled bed, "
+                        "whose gradient -phi (rho_s - rho_f) g e_y balances "
+                        "the weight at every point.");
+      prm.declare_entry("Maximum nonlinear iterations",
+                        "20",
+                        Patterns::Integer(1),
+                        "Most Picard iterations per time step (drag "
+                        "depends on |u_f - u_s|, convection on u). A step "
+                        "that does not converge within them stops the run.");
+      prm.declare_entry("Nonlinear tolerance",
+                        "1e-8",
+                        Patterns::Double(0.),
+                        "Picard iterations stop when the residual of the "
+                        "latest iterate, in the system assembled with it, "
+                        "is below this fraction of max(|b|, |A u|) (l2 "
+                        "norms). Units: none.");
+      prm.enter_subsection("Clear fluid");
+      {
+        prm.declare_entry("Residual solid fraction",
+                          "1e-3",
+                          Patterns::Double(0., 0.1),
+                          "phi_res: with inertia on, the solid inertia "
+                          "uses max(phi, phi_res), so rho_s phi / dt never "
+                          "vanishes. Units: none.");
+        prm.declare_entry("Masking solid fraction",
+                          "1e-3",
+                          Patterns::Double(0., 0.1),
+                          "phi_min: below it a masking drag ties u_s to "
+                          "u_f, growing linearly to its full value at phi "
+                          "= 0. 0 switches the masking off. Units: none.");
+        prm.declare_entry("Masking drag coefficient",
+                          "1e6",
+                          Patterns::Double(0.),
+                          "Masking drag at phi = 0. It must exceed "
+                          "eta/h^2 of the finest cells for u_s to follow "
+                          "u_f. Units: kg m^-3 s^-1.");
+        prm.declare_entry("Background solid viscosity",
+                          "1e-4",
+                          Patterns::Double(0.),
+                          "Viscosity added to the solid everywhere, so "
+                          "that its momentum equation stays elliptic where "
+                          "the solid is dilute but not masked. In clear "
+                          "fluid the masked solid moves with the fluid and "
+                          "this viscosity adds to the fluid's, so keep it "
+                          "well below rho_f nu_f (1.2e-2 Pa s for the "
+                          "Rondon fluid). Units: Pa s.");
+      }
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  TwoPhaseFlow<dim>::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Materials");
+    solid_density             = prm.get_double("Solid density");
+    fluid_density             = prm.get_double("Fluid density");
+    fluid_kinematic_viscosity = prm.get_double("Fluid kinematic viscosity");
+    drag.grain_diameter       = prm.get_double("Grain diameter");
+    gravity                   = prm.get_double("Gravitational acceleration");
+    require_entry(drag.grain_diameter > 0,
+                  "Materials/Grain diameter",
+                  prm.get("Grain diameter"),
+                  "it must be positive");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Drag");
+    drag.alpha = prm.get_double("Engelund alpha");
+    drag.beta  = prm.get_double("Engelund beta");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Two-phase flow");
+    {
+      const std::string expression = prm.get("Solid viscosity");
+      std::string       problem;
+      try
+        {
+          solid_viscosity = std::make_shared<FunctionParser<dim>>(1);
+          solid_viscosity->initialize(
+            FunctionParser<dim>::default_variable_names() + ",t",
+            expression,
+            {{"pi", numbers::PI}},
+            true);
+          solid_viscosity->value(Point<dim>());
+        }
+      catch (const std::exception &e)
+        {
+          problem = e.what();
+        }
+      require_entry(problem.empty(),
+                    "Two-phase flow/Solid viscosity",
+                    expression,
+                    "it must be an expression in x, y, t (and pi)");
+
+      const std::string inertia_name = prm.get("Inertia");
+      inertia    = inertia_name == "off"  ? Inertia::off :
+                   inertia_name == "BDF1" ? Inertia::bdf1 :
+                                            Inertia::bdf2;
+      convection = prm.get_bool("Convection");
+      require_entry(!convection || inertia != Inertia::off,
+                    "Two-phase flow/Convection",
+                    prm.get("Convection"),
+                    "convection needs inertia: set 'Inertia' to BDF1 or BDF2 "
+                    "or 'Convection' to false");
+      solid_pressure           = prm.get("Solid pressure");
+      max_nonlinear_iterations = prm.get_integer("Maximum nonlinear iterations");
+      nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
+
+      prm.enter_subsection("Clear fluid");
+      clear_fluid.residual_solid_fraction =
+        prm.get_double("Residual solid fraction");
+      clear_fluid.masking_solid_fraction =
+        prm.get_double("Masking solid fraction");
+      clear_fluid.masking_drag = prm.get_double("Masking drag coefficient");
+      clear_fluid.background_solid_viscosity =
+        prm.get_double("Background solid viscosity");
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  std::array<double, 3>
+  TwoPhaseFlow<dim>::bdf_weights(const double       step_size,
+                                 const double       previous_step_size,
+                                 const unsigned int step_number) const
+  {
+    if (inertia == Inertia::off)
+      return {{0, 0, 0}};
+    if (inertia == Inertia::bdf1 || step_number <= 1 || previous_step_size <= 0)
+      return {{1, -1, 0}};
+    // Variable-step BDF2, omega = dt_n / dt_{n-1}.
+    const double omega = step_size / previous_step_size;
+    return {{(1 + 2 * omega) / (1 + omega),
+             -(1 + omega),
+             omega * omega / (1 + omega)}};
+  }
+
+
+
+  template <int dim>
+  bool
+  TwoPhaseFlow<dim>::is_nonlinear() const
+  {
+    return drag.beta > 0 || convection;
+  }
+
+
+
+  namespace
+  {
+    template <int dim>
+    class Coefficients : public FlowCoefficientModel<dim>
+    {
+    public:
+      Coefficients(const TwoPhaseFlow<dim>                   &flow,
+                   const typename TwoPhaseFlow<dim>::State &state)
+        : flow(flow)
+        , state(state)
+        , quadrature(FlowSystem<dim>::quadrature())
+        , phi_values(state.solid_fraction_dofs->get_fe(),
+                     quadrature,
+                     update_values | update_gradients)
+        , flow_values(state.flow_dofs->get_fe(), quadrature, update_values)
+        , phi(quadrature.size())
+        , grad_phi(quadrature.size())
+        , u_s(quadrature.size())
+        , u_f(quadrature.size())
+        , u_s_old(quadrature.size())
+        , u_f_old(quadrature.size())
+        , u_s_older(quadrature.size())
+        , u_f_older(quadrature.size())
+      {
+        flow.solid_viscosity->set_time(state.time);
+      }
+
+      void
+      evaluate(const typename Triangulation<dim>::active_cell_iterator &cell,
+               const std::vector<Point<dim>> &points,
+               FlowCoefficients<dim>         &c) const override
+      {
+        AssertDimension(points.size(), quadrature.size());
+        const typename DoFHandler<dim>::active_cell_iterator phi_cell(
+          &cell->get_triangulation(),
+          cell->level(),
+          cell->index(),
+          state.solid_fraction_dofs);
+        phi_values.reinit(phi_cell);
+        phi_values.get_function_values(*state.solid_fraction, phi);
+        phi_values.get_function_gradients(*state.solid_fraction, grad_phi);
+
+        const typename DoFHandler<dim>::active_cell_iterator flow_cell(
+          &cell->get_triangulation(),
+          cell->level(),
+          cell->index(),
+          state.flow_dofs);
+        flow_values.reinit(flow_cell);
+        const FEValuesExtractors::Vector solid(0), fluid(dim);
+        flow_values[solid].get_function_values(*state.iterate, u_s);
+        flow_values[fluid].get_function_values(*state.iterate, u_f);
+        const bool inertia = flow.inertia != Inertia::off;
+        if (inertia)
+          {
+            flow_values[solid].get_function_values(*state.old, u_s_old);
+            flow_values[fluid].get_function_values(*state.old, u_f_old);
+            flow_values[solid].get_function_values(*state.older, u_s_older);
+            flow_values[fluid].get_function_values(*state.older, u_f_older);
+          }
+
+        const double rho_s = flow.solid_density, rho_f = flow.fluid_density;
+        const double nu_f  = flow.fluid_kinematic_viscosity;
+        const auto  &a     = state.bdf;
+        Tensor<1, dim> down;
+        down[dim - 1] = -flow.gravity;
+
+        c.advection = flow.convection;
+        for (unsigned int q = 0; q < points.size(); ++q)
+          {
+            // The Q1 interpolant of a field in [0, phi_rcp) stays in it.
+            const double phi_q = std::max(phi[q], 0.);
+            c.solid_fraction[q]          = phi_q;
+            c.solid_fraction_gradient[q] = grad_phi[q];
+
+            c.solid_viscosity[q] =
+              flow.solid_viscosity->value(points[q]) +
+              flow.clear_fluid.background_solid_viscosity;
+            c.fluid_viscosity[q] = rho_f * nu_f * (1 - phi_q);
+
+            const double relative_speed = (u_f[q] - u_s[q]).norm();
+            c.drag[q] =
+              physics::engelund_drag_coefficient(
+                flow.drag, phi_q, relative_speed, rho_f, nu_f) +
+              physics::masking_drag_coefficient(flow.clear_fluid, phi_q);
+
+            // Buoyant weight of the grains (p is the excess pore pressure).
+            c.solid_force[q] = phi_q * (rho_s - rho_f) * down;
+            if (flow.solid_pressure == "lithostatic")
+              c.solid_force[q] -= phi_q * (rho_s - rho_f) * down;
+            c.fluid_force[q] = Tensor<1, dim>();
+            c.mass_source[q] = 0;
+
+            c.solid_mass[q] = c.fluid_mass[q] = 0;
+            if (inertia)
+              {
+                const double phi_i =
+                  physics::inertial_solid_fraction(flow.clear_fluid, phi_q);
+                const double dt  = state.step_size;
+                const double m_s = rho_s * phi_i / dt;
+                const double m_f = rho_f * (1 - phi_q) / dt;
+                c.solid_mass[q]  = a[0] * m_s;
+                c.fluid_mass[q]  = a[0] * m_f;
+                c.solid_force[q] -= m_s * (a[1] * u_s_old[q] + a[2] * u_s_older[q]);
+                c.fluid_force[q] -= m_f * (a[1] * u_f_old[q] + a[2] * u_f_older[q]);
+                if (flow.convection)
+                  {
+                    c.solid_advection[q] = rho_s * phi_i * u_s[q];
+                    c.fluid_advection[q] = rho_f * (1 - phi_q) * u_f[q];
+                  }
+              }
+          }
+      }
+
+    private:
+      const TwoPhaseFlow<dim>                  &flow;
+      const typename TwoPhaseFlow<dim>::State state;
+      const Quadrature<dim>                     quadrature;
+      mutable FEValues<dim>                     phi_values;
+      mutable FEValues<dim>                     flow_values;
+      mutable std::vector<double>               phi;
+      mutable std::vector<Tensor<1, dim>>       grad_phi;
+      mutable std::vector<Tensor<1, dim>>       u_s, u_f, u_s_old, u_f_old,
+        u_s_older, u_f_older;
+    };
+  } // namespace
+
+
+
+  template <int dim>
+  std::unique_ptr<FlowCoefficientModel<dim>>
+  TwoPhaseFlow<dim>::coefficients(const State &state) const
+  {
+    return std::make_unique<Coefficients<dim>>(*this, state);
+  }
+
+  template class TwoPhaseFlow<2>;
+} // namespace dilatant
