@@ -114,11 +114,15 @@ namespace dilatant
         "matrix (velocity block; pressure mass + Darcy Laplacian); converges "
         "only for weak drag, see doc/flow_solvers.md.");
       prm.declare_entry("Relative tolerance",
-                        "1e-8",
+                        "1e-10",
                         Patterns::Double(0., 1.),
                         "FGMRES stops when the l2 norm of the residual is "
                         "below this fraction of that of the right-hand "
-                        "side. Units: none.");
+                        "side. The momentum rows dominate that norm: at "
+                        "1e-8 the pressure of the manufactured solution "
+                        "was 10 times less accurate than its "
+                        "discretisation error (doc/flow_solvers.md). Units: "
+                        "none.");
       prm.declare_entry("Maximum iterations",
                         "200",
                         Patterns::Integer(1),

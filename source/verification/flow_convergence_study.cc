@@ -326,10 +326,17 @@ namespace dilatant
                                                      ComponentMask(velocities));
           },
           /*fix_pressure_constant=*/true);
-        flow.assemble(coefficients);
+        const bool block_preconditioner = solver.needs_block_preconditioner();
+        flow.assemble(coefficients, block_preconditioner);
 
         TrilinosWrappers::MPI::Vector solution = flow.make_owned_vector();
-        const SolverReport report = solver.solve(flow.get_matrix(), solution, flow.get_rhs());
+        const SolverReport report = solver.solve(
+          flow.get_matrix(),
+          solution,
+          flow.get_rhs(),
+          block_preconditioner ? &flow.get_block_preconditioner() : nullptr,
+          block_preconditioner ? flow.constant_modes() :
+                                 std::vector<std::vector<bool>>());
         flow.get_constraints().distribute(solution);
 
         // Shift the discrete pressure to the mean of the exact one, which is
@@ -383,9 +390,17 @@ namespace dilatant
         table.add_value("u_f H1", error(dim, dim, VectorTools::H1_seminorm));
         table.add_value("p L2", error(2 * dim, 1, VectorTools::L2_norm));
         table.add_value("p H1", error(2 * dim, 1, VectorTools::H1_seminorm));
+        // Direct solves reach round-off; FGMRES stops at its tolerance.
+        const double residual_bound =
+          report.solver == "MUMPS" ? 1e-8 : 10 * solver.relative_tolerance;
         log << "  level " << level << ": " << flow.n_dofs() << " DoFs, solver "
-            << report.solver << ", relative residual "
-            << (report.relative_residual < 1e-8 ? "below 1e-8" : "ABOVE 1e-8")
+            << report.solver;
+        if (report.solver != "MUMPS")
+          log << " (" << report.iterations << " iterations)";
+        log << ", relative residual "
+            << (report.relative_residual < residual_bound ? "below " : "ABOVE ")
+            << (report.solver == "MUMPS" ? std::string("1e-8") :
+                                           format_number(residual_bound))
             << std::endl;
       }
 

@@ -71,7 +71,7 @@ namespace dilatant
     clear();
 
     std::string  method                      = "direct";
-    double       relative_tolerance          = 1e-8;
+    double       relative_tolerance          = 1e-10;
     unsigned int max_iterations              = 200;
     unsigned int refactorization_threshold   = 20;
 
