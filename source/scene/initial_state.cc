@@ -87,7 +87,7 @@ namespace dilatant
           const double phi = solid_fraction_function->value(point);
           require_entry(phi >= 0 && phi < 0.625,
                         "Initial state/Solid fraction function",
-                        "value " + format_number(phi) + " at (" +
+                        format_number(phi) + " at (" +
                           format_number(point[0]) + ", " +
                           format_number(point[dim - 1]) + ")",
                         "values must lie in [0, 0.625)");

@@ -1,5 +1,6 @@
 // Closures of the granular model, as pure functions, against hand values.
 
+#include <dilatant/physics/clear_fluid.h>
 #include <dilatant/physics/drag.h>
 
 #include <iomanip>
@@ -29,4 +30,17 @@ main()
             // Laminar part scales as phi^3: (0.3/0.6)^3 = 1/8 of 4.033536e7.
             << "Engelund drag, phi 0.3, |u_r| 0:    "
             << engelund_drag_coefficient(rondon, 0.3, 0, 1010, 1.2e-5) << '\n';
+
+  // Clear-fluid regularisation with phi_res = phi_min = 1e-3, beta_m = 1e6:
+  //   inertial fraction max(phi, 1e-3): 1e-3 at phi 0, 1e-3 at 5e-4, 0.5 at 0.5
+  //   masking drag 1e6 (1 - phi/1e-3)^+: 1e6 at 0, 5e5 at 5e-4, 0 at 1e-3, 0 at 0.5
+  const ClearFluidRegularization clear{1e-3, 1e-3, 1e6, 1e-4};
+  for (const double phi : {0., 5e-4, 1e-3, 0.5})
+    std::cout << "Clear fluid, phi " << phi << ": inertial fraction "
+              << inertial_solid_fraction(clear, phi) << ", masking drag "
+              << masking_drag_coefficient(clear, phi) << '\n';
+  // No masking when phi_min = 0 (switched off), even at phi = 0.
+  const ClearFluidRegularization unmasked{1e-3, 0, 1e6, 1e-4};
+  std::cout << "Masking switched off, phi 0: masking drag "
+            << masking_drag_coefficient(unmasked, 0) << '\n';
 }
