@@ -3,6 +3,7 @@
 #include <dilatant/parameter_file.h>
 #include <dilatant/simulator.h>
 #include <dilatant/verification/flow_convergence_study.h>
+#include <dilatant/verification/flow_solver_benchmark.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -53,14 +54,18 @@ namespace dilatant
     ParameterHandler prm;
     prm.declare_entry("Program",
                       "scene",
-                      Patterns::Selection("scene|flow convergence study"),
+                      Patterns::Selection(
+                        "scene|flow convergence study|flow solver benchmark"),
                       "What a run does. 'scene': simulate the scene of this "
                       "file. 'flow convergence study': solve the flow system "
                       "for a manufactured solution on a sequence of meshes "
                       "and print the errors and rates (subsection 'Flow "
-                      "convergence study').");
+                      "convergence study'). 'flow solver benchmark': time "
+                      "the flow solvers against a Stokes solve (subsection "
+                      "'Flow solver benchmark', doc/benchmarks/).");
     Simulator<dim>::declare_parameters(prm);
     FlowConvergenceStudy::declare_parameters(prm);
+    FlowSolverBenchmark::declare_parameters(prm);
 
     if (!arguments.empty() && arguments[0] == "--print-parameters")
       {
@@ -98,11 +103,17 @@ namespace dilatant
         // only run() writes anything.
         std::function<void()> run;
         std::unique_ptr<FlowConvergenceStudy> study;
+        std::unique_ptr<FlowSolverBenchmark>  benchmark;
         std::unique_ptr<Simulator<dim>>       simulator;
         if (prm.get("Program") == "flow convergence study")
           {
             study = std::make_unique<FlowConvergenceStudy>(prm, comm, out);
             run   = [&study]() { study->run(); };
+          }
+        else if (prm.get("Program") == "flow solver benchmark")
+          {
+            benchmark = std::make_unique<FlowSolverBenchmark>(prm, comm, out);
+            run       = [&benchmark]() { benchmark->run(); };
           }
         else
           {

@@ -65,6 +65,13 @@ namespace dilatant
       return A.RowMap().SameAs(matrix.RowMap());
     }
 
+    /** Memory MUMPS allocated for the factorisation, all ranks (MB). */
+    double
+    memory_mb() const
+    {
+      return mumps->GetINFOG()[21]; // INFOG(22)
+    }
+
     /** dst = (factorised matrix)^-1 src. */
     void
     vmult(TrilinosWrappers::MPI::Vector       &dst,
@@ -219,7 +226,8 @@ namespace dilatant
         report.solver = "MUMPS";
         const Factorization lu(A.trilinos_matrix());
         lu.vmult(x, b);
-        report.factorised = true;
+        report.factorised              = true;
+        report.factorization_memory_mb = lu.memory_mb();
       }
     else if (method == "FGMRES with reused factorization")
       {
@@ -254,6 +262,7 @@ namespace dilatant
           }
         if (report.iterations > refactorization_threshold)
           refactorize_next = true;
+        report.factorization_memory_mb = factorization->memory_mb();
       }
     else
       {

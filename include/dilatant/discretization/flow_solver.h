@@ -20,6 +20,8 @@ namespace dilatant
     unsigned int iterations = 0;
     /** Whether this solve computed a new MUMPS factorisation. */
     bool         factorised = false;
+    /** MUMPS memory of the factorisation in use, all ranks (MB, INFOG(22)). */
+    double       factorization_memory_mb = 0;
     double       relative_residual = 0;
   };
 
