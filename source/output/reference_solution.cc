@@ -1,3 +1,4 @@
+#include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
 #include <dilatant/output/reference_solution.h>
 
@@ -76,27 +77,11 @@ namespace dilatant
     const std::string expression = prm.get("Solid velocity") + ";" +
                                    prm.get("Fluid velocity") + ";" +
                                    prm.get("Pore pressure");
-    std::string problem;
-    try
-      {
-        reference = std::make_unique<FunctionParser<dim>>(2 * dim + 1);
-        reference->initialize(FunctionParser<dim>::default_variable_names() +
-                                ",t",
-                              expression,
-                              {{"pi", numbers::PI}},
-                              true);
-        Vector<double> values(2 * dim + 1);
-        reference->vector_value(Point<dim>(), values);
-      }
-    catch (const std::exception &e)
-      {
-        problem = e.what();
-      }
-    require_entry(problem.empty(),
-                  "Reference solution/Solid velocity, Fluid velocity, Pore "
-                  "pressure",
-                  expression,
-                  "they must be 2, 2 and 1 expressions in x, y, t (and pi)");
+    reference = parse_function_entry<dim>(
+      "Reference solution/Solid velocity, Fluid velocity, Pore pressure",
+      expression,
+      2 * dim + 1,
+      true);
     prm.leave_subsection();
   }
 

@@ -1,3 +1,4 @@
+#include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
 #include <dilatant/mesh/tank_geometry.h>
 #include <dilatant/scene/boundary_conditions.h>
@@ -34,36 +35,6 @@ namespace dilatant
       return c == VelocityCondition::open || c == VelocityCondition::open_normal;
     }
 
-    // Parse one entry on its own so that a bad expression is reported with
-    // the name of the entry that holds it.
-    template <int dim>
-    void
-    check_expression(const std::string &entry,
-                     const std::string &expression,
-                     const unsigned int n_components)
-    {
-      std::string problem;
-      try
-        {
-          FunctionParser<dim> f(n_components);
-          f.initialize(FunctionParser<dim>::default_variable_names() + ",t",
-                       expression,
-                       {{"pi", numbers::PI}},
-                       true);
-          // muparser reports unknown names only when evaluating.
-          Vector<double> values(n_components);
-          f.vector_value(Point<dim>(), values);
-        }
-      catch (const std::exception &e)
-        {
-          problem = e.what();
-        }
-      require_entry(problem.empty(),
-                    entry,
-                    expression,
-                    "it must be " + std::to_string(n_components) +
-                      " expression(s) separated by ';' in x, y, t (and pi)");
-    }
   } // namespace
 
 
@@ -144,15 +115,14 @@ namespace dilatant
         const std::string solid    = prm.get("Solid velocity function");
         const std::string fluid    = prm.get("Fluid velocity function");
         const std::string pressure = prm.get("Pressure function");
-        check_expression<dim>(path + "Solid velocity function", solid, dim);
-        check_expression<dim>(path + "Fluid velocity function", fluid, dim);
-        check_expression<dim>(path + "Pressure function", pressure, 1);
-        data.values = std::make_unique<FunctionParser<dim>>(2 * dim + 1);
-        data.values->initialize(FunctionParser<dim>::default_variable_names() +
-                                  ",t",
-                                solid + ";" + fluid + ";" + pressure,
-                                {{"pi", numbers::PI}},
-                                true);
+        // Each entry on its own first, so that an error names its entry.
+        parse_function_entry<dim>(path + "Solid velocity function", solid, dim, true);
+        parse_function_entry<dim>(path + "Fluid velocity function", fluid, dim, true);
+        parse_function_entry<dim>(path + "Pressure function", pressure, 1, true);
+        data.values = parse_function_entry<dim>(path + "velocity and pressure functions",
+                                                solid + ";" + fluid + ";" + pressure,
+                                                2 * dim + 1,
+                                                true);
         prm.leave_subsection();
         boundaries.emplace(name, std::move(data));
       }

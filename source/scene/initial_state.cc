@@ -1,3 +1,4 @@
+#include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
 #include <dilatant/scene/initial_state.h>
 
@@ -45,24 +46,8 @@ namespace dilatant
       solid_fraction_function.reset();
       if (!expression.empty())
         {
-          std::string problem;
-          try
-            {
-              solid_fraction_function = std::make_shared<FunctionParser<dim>>(1);
-              solid_fraction_function->initialize(
-                FunctionParser<dim>::default_variable_names(),
-                expression,
-                {{"pi", numbers::PI}});
-              solid_fraction_function->value(Point<dim>());
-            }
-          catch (const std::exception &e)
-            {
-              problem = e.what();
-            }
-          require_entry(problem.empty(),
-                        "Initial state/Solid fraction function",
-                        expression,
-                        "it must be an expression in x and y (and pi)");
+          solid_fraction_function = parse_function_entry<dim>(
+            "Initial state/Solid fraction function", expression, 1, false);
         }
     }
     prm.leave_subsection();

@@ -1,4 +1,5 @@
 #include <dilatant/discretization/flow_system.h>
+#include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
 #include <dilatant/scene/two_phase_flow.h>
 
@@ -163,26 +164,8 @@ namespace dilatant
 
     prm.enter_subsection("Two-phase flow");
     {
-      const std::string expression = prm.get("Solid viscosity");
-      std::string       problem;
-      try
-        {
-          solid_viscosity = std::make_shared<FunctionParser<dim>>(1);
-          solid_viscosity->initialize(
-            FunctionParser<dim>::default_variable_names() + ",t",
-            expression,
-            {{"pi", numbers::PI}},
-            true);
-          solid_viscosity->value(Point<dim>());
-        }
-      catch (const std::exception &e)
-        {
-          problem = e.what();
-        }
-      require_entry(problem.empty(),
-                    "Two-phase flow/Solid viscosity",
-                    expression,
-                    "it must be an expression in x, y, t (and pi)");
+      solid_viscosity = parse_function_entry<dim>(
+        "Two-phase flow/Solid viscosity", prm.get("Solid viscosity"), 1, true);
 
       const std::string inertia_name = prm.get("Inertia");
       inertia    = inertia_name == "off"  ? Inertia::off :
