@@ -1,0 +1,221 @@
+#ifndef dilatant_physics_granular_rheology_h
+#define dilatant_physics_granular_rheology_h
+
+#include <algorithm>
+#include <cmath>
+
+namespace dilatant
+{
+  namespace physics
+  {
+    /**
+     * Coefficients of the granular rheology and dilatancy law of the paper,
+     * with its values for the Rondon beads as defaults, and the guards that
+     * keep each closure finite. See doc/model.md, "Granular rheology", for
+     * the readings (norm of S, factor 2 of the solid stress).
+     */
+    struct GranularRheology
+    {
+      /** mu(I_v) = mu_s + dmu / (I_0 / I_v + 1). */
+      double static_friction     = 0.425;
+      double friction_increment  = 0.34;
+      double reference_viscous_number = 0.004;
+      /** phi_c: critical solid fraction of quasi-static shear. */
+      double critical_solid_fraction = 0.57;
+      /** phi_rcp: random close packing. */
+      double random_close_packing = 0.625;
+      /** E of the contact pressure law (Pa). */
+      double contact_modulus = 100;
+      /** K1 of the dilatancy coefficient, K2 of the p_ss relaxation. */
+      double dilatancy_factor  = 40;
+      double relaxation_factor = 1;
+      /** Guard: |delta| <= delta_max. */
+      double max_dilatancy = 0.4;
+      /** Guard: nu_s = mu p_s / (rho_s sqrt(|S|^2 + lambda_r^2)) (1/s). */
+      double shear_rate_regularization = 1e-6;
+      /** Guard: nu_s <= nu_s,max (m^2/s). */
+      double max_solid_viscosity = 1e5;
+      /** Guard: I_v uses max(p_s, p_floor) (Pa). */
+      double pressure_floor = 0.5;
+      /**
+       * Guard: p_c continues linearly (C1) above phi_rcp - this distance,
+       * so it stays finite at and beyond phi_rcp.
+       */
+      double contact_guard_distance = 5e-3;
+      /** Guard: p_inf uses max(|phi_c/phi - 1|, this) (and phi >= 1e-3). */
+      double shear_pressure_guard = 1e-2;
+      /** Mixture viscosity: phi_max, and the floor of 1 - phi/phi_max. */
+      double mixture_max_packing = 0.625;
+      double mixture_guard       = 1e-2;
+    };
+
+    /**
+     * nu_mix / nu_f = 1 + 2.5 phi / (1 - phi/phi_max), the denominator
+     * floored at the guard (so the factor is at most 1 + 2.5 phi / guard).
+     */
+    inline double
+    mixture_viscosity_factor(const GranularRheology &r, const double phi)
+    {
+      const double gap =
+        std::max(1 - phi / r.mixture_max_packing, r.mixture_guard);
+      return 1 + 2.5 * phi / gap;
+    }
+
+    namespace internal
+    {
+      // The unguarded law and its derivative, for phi_pl <= phi < phi_rcp.
+      inline double
+      contact_law(const GranularRheology &r, const double phi, const double phi_pl)
+      {
+        const double excess = std::max(phi - phi_pl, 0.);
+        return r.contact_modulus * excess * excess * excess /
+               std::pow(r.random_close_packing - phi, 5);
+      }
+
+      inline double
+      contact_law_derivative(const GranularRheology &r,
+                             const double            phi,
+                             const double            phi_pl)
+      {
+        const double excess = std::max(phi - phi_pl, 0.);
+        const double gap    = r.random_close_packing - phi;
+        return r.contact_modulus *
+               (3 * excess * excess / std::pow(gap, 5) +
+                5 * excess * excess * excess / std::pow(gap, 6));
+      }
+    } // namespace internal
+
+    /**
+     * Contact pressure p_c = E (phi - phi_pl)^3 / (phi_rcp - phi)^5 for
+     * phi >= phi_pl, else 0 (Pa). Above phi* = phi_rcp - guard it is
+     * continued by its tangent at phi*, so it is C1 and finite everywhere.
+     */
+    inline double
+    contact_pressure(const GranularRheology &r, const double phi, const double phi_pl)
+    {
+      const double phi_star = r.random_close_packing - r.contact_guard_distance;
+      if (phi <= phi_star)
+        return internal::contact_law(r, phi, phi_pl);
+      return internal::contact_law(r, phi_star, phi_pl) +
+             internal::contact_law_derivative(r, phi_star, phi_pl) *
+               (phi - phi_star);
+    }
+
+    /** d p_c / d phi at fixed phi_pl (Pa), consistent with contact_pressure. */
+    inline double
+    contact_pressure_derivative(const GranularRheology &r,
+                                const double            phi,
+                                const double            phi_pl)
+    {
+      const double phi_star = r.random_close_packing - r.contact_guard_distance;
+      return internal::contact_law_derivative(r, std::min(phi, phi_star), phi_pl);
+    }
+
+    /**
+     * Viscous number I_v = rho_f nu_f |S| / max(p_s, p_floor), with
+     * @p fluid_dynamic_viscosity = rho_f nu_f (Pa s) and |S| the shear rate.
+     */
+    inline double
+    viscous_number(const GranularRheology &r,
+                   const double            fluid_dynamic_viscosity,
+                   const double            shear_rate,
+                   const double            solid_pressure)
+    {
+      return fluid_dynamic_viscosity * shear_rate /
+             std::max(solid_pressure, r.pressure_floor);
+    }
+
+    /** mu(I_v) = mu_s + dmu / (I_0 / I_v + 1); mu_s at I_v = 0. */
+    inline double
+    friction_coefficient(const GranularRheology &r, const double viscous_number)
+    {
+      return r.static_friction + r.friction_increment * viscous_number /
+                                   (r.reference_viscous_number + viscous_number);
+    }
+
+    /**
+     * Frictional kinematic viscosity nu_s = mu p_s / (rho_s sqrt(|S|^2 +
+     * lambda_r^2)), at most nu_s,max (m^2/s). The solid stress is
+     * 2 rho_s nu_s S, so that |tau_xy| = mu p_s in simple shear.
+     */
+    inline double
+    solid_kinematic_viscosity(const GranularRheology &r,
+                              const double            friction,
+                              const double            solid_pressure,
+                              const double            shear_rate,
+                              const double            solid_density)
+    {
+      const double lambda = r.shear_rate_regularization;
+      const double nu     = friction * std::max(solid_pressure, 0.) /
+                        (solid_density *
+                         std::sqrt(shear_rate * shear_rate + lambda * lambda));
+      return std::min(nu, r.max_solid_viscosity);
+    }
+
+    /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
+    inline double
+    equilibrium_solid_fraction(const GranularRheology &r, const double viscous_number)
+    {
+      return r.critical_solid_fraction / (1 + std::sqrt(std::max(viscous_number, 0.)));
+    }
+
+    /** Dilatancy coefficient delta = K1 (phi - phi_inf), clamped to +-delta_max. */
+    inline double
+    dilatancy_coefficient(const GranularRheology &r,
+                          const double            phi,
+                          const double            equilibrium)
+    {
+      return std::clamp(r.dilatancy_factor * (phi - equilibrium),
+                        -r.max_dilatancy,
+                        r.max_dilatancy);
+    }
+
+    /**
+     * Stationary shear-induced pressure p_inf = rho_f nu_f |S| (phi_c/phi -
+     * 1)^-2 (Pa), the inverse of phi_inf(I_v); the distance |phi_c/phi - 1|
+     * is floored at the guard (p_inf at most rho_f nu_f |S| / guard^2), and
+     * phi at 1e-3.
+     */
+    inline double
+    stationary_shear_pressure(const GranularRheology &r,
+                              const double            fluid_dynamic_viscosity,
+                              const double            shear_rate,
+                              const double            phi)
+    {
+      const double distance =
+        std::max(std::abs(r.critical_solid_fraction / std::max(phi, 1e-3) - 1),
+                 r.shear_pressure_guard);
+      return fluid_dynamic_viscosity * shear_rate / (distance * distance);
+    }
+
+    /**
+     * Exact update of d p_ss/dt = -K2 (p_ss - p_inf) |S| over @p dt with
+     * p_inf and |S| frozen: p_inf + (p_ss - p_inf) exp(-K2 |S| dt).
+     */
+    inline double
+    relaxed_shear_pressure(const GranularRheology &r,
+                           const double            shear_pressure,
+                           const double            stationary,
+                           const double            shear_rate,
+                           const double            dt)
+    {
+      return stationary + (shear_pressure - stationary) *
+                            std::exp(-r.relaxation_factor * shear_rate * dt);
+    }
+
+    /**
+     * Exact update of d phi_pl/dt = -phi_pl delta |S| over @p dt with delta
+     * and |S| frozen: phi_pl exp(-delta |S| dt).
+     */
+    inline double
+    evolved_plastic_fraction(const double plastic_fraction,
+                             const double dilatancy,
+                             const double shear_rate,
+                             const double dt)
+    {
+      return plastic_fraction * std::exp(-dilatancy * shear_rate * dt);
+    }
+  } // namespace physics
+} // namespace dilatant
+
+#endif

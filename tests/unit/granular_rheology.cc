@@ -1,0 +1,97 @@
+// The closures of the granular rheology and dilatancy law, as pure
+// functions, against hand values: inside each law, at its guard and beyond.
+// Defaults: the paper's Rondon values (mu_s 0.425, dmu 0.34, I_0 0.004,
+// phi_c 0.57, phi_rcp 0.625, E 100 Pa, K1 40, K2 1, delta_max 0.4,
+// lambda_r 1e-6 1/s, nu_s,max 1e5 m^2/s, p floor 0.5 Pa) and guards
+// (contact 5e-3 below phi_rcp, p_inf distance 1e-2, mixture gap 1e-2).
+
+#include <dilatant/physics/granular_rheology.h>
+
+#include <iomanip>
+#include <iostream>
+
+using namespace dilatant::physics;
+
+int
+main()
+{
+  std::cout << std::setprecision(6);
+  const GranularRheology r;
+  const double           eta_f = 1010 * 1.2e-5; // 1.212e-2 Pa s
+
+  // Mixture viscosity factor 1 + 2.5 phi / max(1 - phi/0.625, 0.01):
+  //   phi 0.3: 1 + 0.75/0.52 = 2.44231; phi 0.62 (gap 0.008, floored):
+  //   1 + 1.55/0.01 = 156; phi 0.7 (beyond phi_max): 1 + 1.75/0.01 = 176.
+  for (const double phi : {0., 0.3, 0.62, 0.7})
+    std::cout << "mixture viscosity factor, phi " << phi << ": "
+              << mixture_viscosity_factor(r, phi) << '\n';
+
+  // Contact pressure E (phi - phi_pl)^3 / (0.625 - phi)^5, phi_pl = 0.58:
+  //   phi 0.57 < phi_pl: 0;  phi 0.6: 100 * 8e-6 / 9.765625e-9 = 81920 Pa,
+  //   slope 100 (3 * 4e-4 / 9.765625e-9 + 5 * 8e-6 / 2.44140625e-10) = 2.8672e7;
+  //   phi 0.62 (the guard phi*): 100 * 6.4e-5 / 3.125e-12 = 2.048e9 Pa,
+  //   slope 100 (3 * 1.6e-3 / 3.125e-12 + 5 * 6.4e-5 / 1.5625e-14) = 2.2016e12;
+  //   phi 0.63 (beyond phi_rcp, tangent): 2.048e9 + 2.2016e12 * 0.01 = 2.4064e10,
+  //   slope unchanged.
+  for (const double phi : {0.57, 0.6, 0.62, 0.63})
+    std::cout << "contact pressure, phi " << phi << ", phi_pl 0.58: "
+              << contact_pressure(r, phi, 0.58) << " Pa, derivative "
+              << contact_pressure_derivative(r, phi, 0.58) << " Pa\n";
+  // Continuity of the C1 extension at phi*: across [phi* - 1e-12, phi* +
+  // 1e-12] p_c changes by slope * 2e-12 = 4.4e0 Pa, 2.15e-9 of p_c: no jump.
+  std::cout << "contact pressure jump at phi*: "
+            << (contact_pressure(r, 0.62 + 1e-12, 0.58) -
+                contact_pressure(r, 0.62 - 1e-12, 0.58)) /
+                 contact_pressure(r, 0.62, 0.58)
+            << " (relative)\n";
+
+  // Viscous number rho_f nu_f |S| / max(p_s, 0.5): |S| = 1/s:
+  //   p_s 100: 1.212e-4;  p_s 0.1 (floored to 0.5): 2.424e-2.
+  std::cout << "I_v, p_s 100: " << viscous_number(r, eta_f, 1, 100)
+            << ", p_s 0.1: " << viscous_number(r, eta_f, 1, 0.1) << '\n';
+
+  // Friction mu_s + dmu I / (I_0 + I): I 0: 0.425; I 0.004: 0.595;
+  //   I 1e6: 0.425 + 0.34 / (1 + 4e-9) = 0.765.
+  for (const double I : {0., 0.004, 1e6})
+    std::cout << "mu(I_v = " << I << "): " << friction_coefficient(r, I) << '\n';
+
+  // Solid viscosity mu p_s / (rho_s sqrt(|S|^2 + 1e-12)), rho_s = 2500:
+  //   mu 0.5, p 100, |S| 1: 0.02 m^2/s;  |S| 0: 50 / 2.5e-3 = 2e4;
+  //   p 1e3, |S| 0: 2e5 -> capped at 1e5;  p < 0: 0.
+  std::cout << "nu_s, p 100, |S| 1: " << solid_kinematic_viscosity(r, 0.5, 100, 1, 2500)
+            << ", |S| 0: " << solid_kinematic_viscosity(r, 0.5, 100, 0, 2500)
+            << ", p 1e3, |S| 0: " << solid_kinematic_viscosity(r, 0.5, 1e3, 0, 2500)
+            << ", p -1: " << solid_kinematic_viscosity(r, 0.5, -1, 1, 2500) << '\n';
+  // Simple shear u = (gamma y, 0): S_xy = gamma/2, |S| = gamma; the stress
+  // 2 rho_s nu_s S_xy = mu p_s gamma / sqrt(gamma^2 + lambda^2) = 50 Pa for
+  // mu 0.5, p 100, gamma 1: the Coulomb shear stress mu p.
+  std::cout << "simple shear stress, mu 0.5, p 100, gamma 1: "
+            << 2 * 2500 * solid_kinematic_viscosity(r, 0.5, 100, 1, 2500) * 0.5
+            << " Pa\n";
+
+  // Equilibrium fraction 0.57 / (1 + sqrt(I)): I 0: 0.57; I 0.01: 0.518182.
+  std::cout << "phi_inf, I 0: " << equilibrium_solid_fraction(r, 0)
+            << ", I 0.01: " << equilibrium_solid_fraction(r, 0.01) << '\n';
+
+  // Dilatancy 40 (phi - phi_inf) clamped to +-0.4, phi_inf 0.57:
+  //   phi 0.571: 0.04;  phi 0.6: 1.2 -> 0.4;  phi 0.55: -0.8 -> -0.4.
+  for (const double phi : {0.571, 0.6, 0.55})
+    std::cout << "delta, phi " << phi << ": " << dilatancy_coefficient(r, phi, 0.57)
+              << '\n';
+
+  // p_inf = eta_f |S| / max(|0.57/phi - 1|, 0.01)^2, |S| = 1:
+  //   phi 0.5: 1.212e-2 / 0.14^2 = 0.618367 Pa;  phi 0.57 (guard): 121.2 Pa;
+  //   phi 0.6: 1.212e-2 / 0.05^2 = 4.848 Pa;  phi 0 (phi floored at 1e-3):
+  //   1.212e-2 / 569^2 = 3.74351e-8 Pa.
+  for (const double phi : {0.5, 0.57, 0.6, 0.})
+    std::cout << "p_inf, phi " << phi << ": "
+              << stationary_shear_pressure(r, eta_f, 1, phi) << " Pa\n";
+
+  // Exact relaxation of p_ss: p_ss 0 -> p_inf 10 Pa, K2 |S| dt = 1:
+  //   10 (1 - e^-1) = 6.32121 Pa. Plastic fraction 0.6, delta 0.4, |S| 2,
+  //   dt 0.5: 0.6 e^-0.4 = 0.402192.
+  std::cout << "p_ss after K2 |S| dt = 1: " << relaxed_shear_pressure(r, 0, 10, 2, 0.5)
+            << " Pa\n"
+            << "phi_pl after delta |S| dt = 0.4: "
+            << evolved_plastic_fraction(0.6, 0.4, 2, 0.5) << '\n';
+}
