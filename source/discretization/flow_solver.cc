@@ -205,7 +205,7 @@ namespace dilatant
       SolverFGMRES<TrilinosWrappers::MPI::Vector> solver(
         control,
         SolverFGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
-          max_iterations));
+          std::max(max_iterations, 2u)));
       solver.solve(A, x, b, preconditioner);
       return control.last_step();
     }
