@@ -278,6 +278,39 @@ namespace dilatant
 
 
   template <int dim>
+  std::string
+  Simulator<dim>::write_fields(const double                         time,
+                               const TrilinosWrappers::MPI::Vector &shown)
+  {
+    DataOut<dim> data_out;
+    data_out.attach_triangulation(triangulation);
+    data_out.add_data_vector(transport_system.get_dof_handler(),
+                             transport_system.solid_fraction(),
+                             "solid_fraction");
+    std::vector<std::string> names(dim, "solid_velocity");
+    names.insert(names.end(), dim, "fluid_velocity");
+    names.push_back("pore_pressure");
+    std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      interpretation(2 * dim,
+                     DataComponentInterpretation::component_is_part_of_vector);
+    interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+    // As a block vector: deal.II 9.4 cannot make the output copy of a
+    // vector whose owned DoFs are not contiguous on 2+ ranks (it hangs
+    // in the index-owner exchange); each block's are.
+    data_out.add_data_vector(flow_system.get_dof_handler(),
+                             flow_system.make_ghosted_block_vector(shown),
+                             names,
+                             interpretation);
+    Vector<float> subdomain(triangulation.n_active_cells());
+    subdomain = triangulation.locally_owned_subdomain();
+    data_out.add_data_vector(subdomain, "subdomain");
+    data_out.build_patches(2);
+    return field_output.write(data_out, time);
+  }
+
+
+
+  template <int dim>
   void
   Simulator<dim>::record_step(const unsigned int    step,
                               const double          time,
@@ -300,32 +333,9 @@ namespace dilatant
 
     std::string fields_file = "-";
     if (field_output.due(time, last_step))
-      {
-        DataOut<dim> data_out;
-        data_out.attach_triangulation(triangulation);
-        data_out.add_data_vector(transport_system.get_dof_handler(),
-                                 transport_system.solid_fraction(),
-                                 "solid_fraction");
-        std::vector<std::string> names(dim, "solid_velocity");
-        names.insert(names.end(), dim, "fluid_velocity");
-        names.push_back("pore_pressure");
-        std::vector<DataComponentInterpretation::DataComponentInterpretation>
-          interpretation(2 * dim,
-                         DataComponentInterpretation::component_is_part_of_vector);
-        interpretation.push_back(DataComponentInterpretation::component_is_scalar);
-        // As a block vector: deal.II 9.4 cannot make the output copy of a
-        // vector whose owned DoFs are not contiguous on 2+ ranks (it hangs
-        // in the index-owner exchange); each block's are.
-        data_out.add_data_vector(flow_system.get_dof_handler(),
-                                 flow_system.make_ghosted_block_vector(shown),
-                                 names,
-                                 interpretation);
-        Vector<float> subdomain(triangulation.n_active_cells());
-        subdomain = triangulation.locally_owned_subdomain();
-        data_out.add_data_vector(subdomain, "subdomain");
-        data_out.build_patches(2);
-        fields_file = field_output.write(data_out, time);
-      }
+      fields_file = write_fields(time, shown);
+    last_recorded_time = time;
+    last_fields_file   = fields_file;
 
     ReferenceErrors errors;
     if (reference_solution.enabled())
@@ -429,8 +439,27 @@ namespace dilatant
         // Transport and closures come here; phi is fixed for now.
         flow_older = flow_old;
         flow_old   = flow_solution;
-        flow       = solve_flow(step + 1, time + step_size, step_size,
-                          previous_step_size);
+        try
+          {
+            flow = solve_flow(step + 1, time + step_size, step_size,
+                              previous_step_size);
+          }
+        catch (const std::exception &failure)
+          {
+            // Keep the last good state on disk before stopping.
+            std::string saved = last_fields_file;
+            if (saved == "-")
+              {
+                TrilinosWrappers::MPI::Vector shown = flow_old;
+                if (!boundary_conditions.pressure_is_prescribed())
+                  flow_system.set_pressure_mean(shown, 0.);
+                saved = write_fields(last_recorded_time, shown);
+              }
+            throw std::runtime_error(
+              std::string(failure.what()) + " The run stops; the last good "
+              "state, t = " + format_number(last_recorded_time) + " s, is in '" +
+              output_directory + "/" + saved + "' and the statistics.");
+          }
         time += step_size;
         ++step;
         previous_step_size = step_size;

@@ -23,6 +23,17 @@ foreach(_prm ${_invalid_files})
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_rejected.cmake)
 endforeach()
 
+# Valid input whose run cannot finish: exit code 1, the cause named, the
+# last good state on disk (see cmake/check_failed_run.cmake).
+file(GLOB _failing_files ${CMAKE_CURRENT_SOURCE_DIR}/failing/*.prm)
+foreach(_prm ${_failing_files})
+  get_filename_component(_name ${_prm} NAME_WE)
+  add_test(NAME failing/${_name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dilatant> -DPRM=${_prm}
+            -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/failing/${_name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_failed_run.cmake)
+endforeach()
+
 # The same scene on 1 and 2 ranks writes the same statistics table.
 find_program(NUMDIFF_EXECUTABLE numdiff)
 add_test(NAME mpi/statistics_agree_on_1_and_2_ranks

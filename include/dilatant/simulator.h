@@ -79,6 +79,11 @@ namespace dilatant
                const double       step_size,
                const double       previous_step_size);
 
+    /** Write the fields (flow solution @p shown, owned) for @p time. */
+    std::string
+    write_fields(const double                                 time,
+                 const dealii::TrilinosWrappers::MPI::Vector &shown);
+
     /** Add the step's row to the statistics, print it, write field output. */
     void
     record_step(const unsigned int    step,
@@ -93,6 +98,9 @@ namespace dilatant
     std::string output_directory;
     std::string expanded_parameters_prm;
     std::string expanded_parameters_json;
+    /** Time and field file ("-" if none) of the last recorded step. */
+    double      last_recorded_time = 0;
+    std::string last_fields_file   = "-";
     /** Solid volume at t = 0, the reference of the conservation check. */
     double initial_solid_volume = 0;
 
