@@ -34,6 +34,12 @@ foreach(_prm ${_failing_files})
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_failed_run.cmake)
 endforeach()
 
+# Observed order of BDF1 and BDF2 on the start-up of a channel flow.
+add_test(NAME verification/time_order
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-time-order)
+set_tests_properties(verification/time_order PROPERTIES
+  ENVIRONMENT "DILATANT_BUILD_DIR=${CMAKE_BINARY_DIR}")
+
 # The same scene on 1 and 2 ranks writes the same statistics table.
 find_program(NUMDIFF_EXECUTABLE numdiff)
 add_test(NAME mpi/statistics_agree_on_1_and_2_ranks
