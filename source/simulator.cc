@@ -38,6 +38,7 @@ namespace dilatant
     FieldOutput<dim>::declare_parameters(prm);
     BoundaryConditions<dim>::declare_parameters(prm);
     TwoPhaseFlow<dim>::declare_parameters(prm);
+    Rheology::declare_parameters(prm);
     FlowSolver::declare_parameters(prm);
     ReferenceSolution<dim>::declare_parameters(prm);
   }
@@ -63,6 +64,12 @@ namespace dilatant
     initial_state.check_range(geometry);
     boundary_conditions.parse_parameters(prm, geometry.outlet_wall);
     two_phase_flow.parse_parameters(prm);
+    rheology.parse_parameters(prm);
+    initial_state.prepare(geometry,
+                          rheology.law,
+                          (two_phase_flow.solid_density -
+                           two_phase_flow.fluid_density) *
+                            two_phase_flow.gravity);
     flow_solver.parse_parameters(prm);
     reference_solution.parse_parameters(prm);
 
@@ -124,6 +131,17 @@ namespace dilatant
         << blocks[1] << ", pore pressure " << blocks[2] << ")" << std::endl;
     log << "Solid fraction degrees of freedom: "
         << transport_system.get_dof_handler().n_dofs() << std::endl;
+    if (initial_state.is_lithostatic())
+      {
+        // The paper's phi_o and h_o: here the column is dense to its top,
+        // so h_o is the column height.
+        const auto &column = initial_state.lithostatic_profile();
+        log << "Lithostatic column: phi " << column.solid_fraction.front()
+            << " at the top to " << column.solid_fraction.back()
+            << " at the bottom, contact pressure " << column.contact_pressure.back()
+            << " Pa at the bottom; phi_o = " << column.mean_solid_fraction()
+            << " over h_o = " << geometry.column_height << " m" << std::endl;
+      }
 
     // Extent of each named boundary, summed over the locally owned cells.
     for (const auto &[name, id] : boundary_names())

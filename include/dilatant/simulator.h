@@ -12,6 +12,7 @@
 #include <dilatant/output/statistics.h>
 #include <dilatant/scene/boundary_conditions.h>
 #include <dilatant/scene/initial_state.h>
+#include <dilatant/scene/rheology.h>
 #include <dilatant/scene/two_phase_flow.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -110,6 +111,7 @@ namespace dilatant
     TimeStepControl    time_step_control;
     BoundaryConditions<dim> boundary_conditions;
     TwoPhaseFlow<dim>  two_phase_flow;
+    Rheology           rheology;
     FlowSolver         flow_solver;
     ReferenceSolution<dim> reference_solution;
     FieldOutput<dim>   field_output;

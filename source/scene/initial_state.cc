@@ -19,6 +19,23 @@ namespace dilatant
                         "at gate removal; the fluid above and beside it is "
                         "clear (phi = 0). Must stay below random close "
                         "packing, 0.625. Units: none (volume fraction).");
+      prm.declare_entry("Column profile",
+                        "uniform",
+                        Patterns::Selection("uniform|lithostatic"),
+                        "Solid fraction inside the column. 'uniform': "
+                        "'Column solid fraction' everywhere. 'lithostatic': "
+                        "the column settled under its buoyant weight on its "
+                        "contact pressure at a fixed plastic fraction "
+                        "phi_pl,0 (dp_c/dz = (rho_s - rho_f) g phi, p_c = 0 at "
+                        "the top; contact law of 'Granular rheology'); phi "
+                        "rises from phi_pl,0 at the top with depth. The run "
+                        "reports the mean phi_o and the bed height h_o.");
+      prm.declare_entry("Initial plastic solid fraction",
+                        "0.609",
+                        Patterns::Double(0., 0.625),
+                        "phi_pl,0 of the lithostatic column (the paper: "
+                        "0.609 dense, 0.54 loose Rondon columns). Units: "
+                        "none.");
       prm.declare_entry("Solid fraction function",
                         "",
                         Patterns::Anything(),
@@ -42,6 +59,8 @@ namespace dilatant
                     "Initial state/Column solid fraction",
                     prm.get("Column solid fraction"),
                     "it must be below random close packing, 0.625");
+      profile                  = prm.get("Column profile");
+      initial_plastic_fraction = prm.get_double("Initial plastic solid fraction");
       const std::string expression = prm.get("Solid fraction function");
       solid_fraction_function.reset();
       if (!expression.empty())
@@ -51,6 +70,23 @@ namespace dilatant
         }
     }
     prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  InitialState<dim>::prepare(const TankGeometry<dim>         &geometry,
+                             const physics::GranularRheology &law,
+                             const double                     buoyant_weight)
+  {
+    if (!is_lithostatic())
+      return;
+    column_top = geometry.column_height;
+    column     = physics::lithostatic_column(law,
+                                         initial_plastic_fraction,
+                                         buoyant_weight,
+                                         geometry.column_height);
   }
 
 
@@ -88,6 +124,9 @@ namespace dilatant
   {
     if (solid_fraction_function)
       return solid_fraction_function->value(point);
+    if (is_lithostatic())
+      return column.solid_fraction_at_depth(column_top - point[dim - 1]) *
+             geometry.column_indicator(point);
     return column_solid_fraction * geometry.column_indicator(point);
   }
 

@@ -2,8 +2,10 @@
 #define dilatant_scene_initial_state_h
 
 #include <dilatant/mesh/tank_geometry.h>
+#include <dilatant/physics/lithostatic_column.h>
 
 #include <memory>
+#include <string>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/function_parser.h>
@@ -25,6 +27,29 @@ namespace dilatant
 
     void
     parse_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * With 'Column profile = lithostatic': compute phi(y) of the column
+     * settled on its contact pressure at phi_pl,0, for the contact law
+     * @p law and the buoyant weight (rho_s - rho_f) g (N/m^3).
+     */
+    void
+    prepare(const TankGeometry<dim>         &geometry,
+            const physics::GranularRheology &law,
+            const double                     buoyant_weight);
+
+    /** Whether the column is lithostatic, and then its profile. */
+    bool
+    is_lithostatic() const
+    {
+      return profile == "lithostatic";
+    }
+
+    const physics::LithostaticColumn &
+    lithostatic_profile() const
+    {
+      return column;
+    }
 
     /** Throws InputError if the function leaves [0, 0.625) in the tank. */
     void
@@ -49,11 +74,19 @@ namespace dilatant
       const TankGeometry<dim> &geometry;
     };
 
-    /** phi_0, the solid fraction of the column. */
+    /** phi_0, the solid fraction of a uniform column. */
     double column_solid_fraction = 0;
+
+    /** "uniform" or "lithostatic", and phi_pl,0 of the latter. */
+    std::string profile                   = "uniform";
+    double      initial_plastic_fraction = 0.609;
 
     /** A user function phi(x, y) that replaces the column, if given. */
     std::shared_ptr<dealii::FunctionParser<dim>> solid_fraction_function;
+
+  private:
+    physics::LithostaticColumn column;
+    double                     column_top = 0;
   };
 } // namespace dilatant
 
