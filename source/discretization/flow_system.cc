@@ -136,6 +136,13 @@ namespace dilatant
                             update_values | update_gradients |
                               update_quadrature_points | update_JxW_values);
     const unsigned int n_q         = quadrature.size();
+    const QGauss<dim - 1> face_quadrature(3);
+    FEFaceValues<dim>     fe_face_values(fe,
+                                     face_quadrature,
+                                     update_values | update_normal_vectors |
+                                       update_quadrature_points |
+                                       update_JxW_values);
+    std::vector<double>   face_phi(face_quadrature.size());
     const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
 
     const FEValuesExtractors::Vector solid(0), fluid(dim);
@@ -187,7 +194,6 @@ namespace dilatant
                 }
 
               const double          phi      = c.solid_fraction[k];
-              const Tensor<1, dim> &grad_phi = c.solid_fraction_gradient[k];
               const double          eta_s    = c.solid_viscosity[k];
               const double          eta_f    = c.fluid_viscosity[k];
               const double          beta     = c.drag[k];
@@ -210,10 +216,11 @@ namespace dilatant
                       // phi grad p . v_s + (1-phi) grad p . v_f ...
                       const double pressure_gradient =
                         grad_q[j] * (phi * v_s[i] + (1 - phi) * v_f[i]);
-                      // ... and its adjoint, -q div(phi u_s + (1-phi) u_f).
+                      // ... and its adjoint, the mixture continuity
+                      // -q div(phi u_s + (1-phi) u_f) integrated by parts
+                      // (boundary term below).
                       const double continuity =
-                        -q[i] * (phi * div_s[j] + grad_phi * v_s[j] +
-                                 (1 - phi) * div_f[j] - grad_phi * v_f[j]);
+                        grad_q[i] * (phi * v_s[j] + (1 - phi) * v_f[j]);
                       // Picard convection (a.grad) u . v of each phase.
                       const double convection =
                         c.advection ?
@@ -244,6 +251,35 @@ namespace dilatant
                                  JxW;
                 }
             }
+
+          // Boundary part of the continuity: -q (phi u_s + (1-phi) u_f).n.
+          // It vanishes on walls (u.n = 0) and where p is set (q = 0 there),
+          // and carries the flux through prescribed-velocity boundaries.
+          for (const unsigned int face_no : cell->face_indices())
+            if (cell->face(face_no)->at_boundary())
+              {
+                fe_face_values.reinit(cell, face_no);
+                model.boundary_solid_fraction(
+                  cell, face_no, fe_face_values.get_quadrature_points(), face_phi);
+                for (unsigned int k = 0; k < face_quadrature.size(); ++k)
+                  {
+                    const Tensor<1, dim> &n   = fe_face_values.normal_vector(k);
+                    const double          JxW = fe_face_values.JxW(k);
+                    for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                      {
+                        const double q_i = fe_face_values[pressure].value(i, k);
+                        if (q_i == 0)
+                          continue;
+                        for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                          cell_matrix(i, j) -=
+                            q_i *
+                            ((face_phi[k] * fe_face_values[solid].value(j, k) +
+                              (1 - face_phi[k]) * fe_face_values[fluid].value(j, k)) *
+                             n) *
+                            JxW;
+                      }
+                  }
+              }
 
           cell->get_dof_indices(dof_indices);
           constraints.distribute_local_to_global(

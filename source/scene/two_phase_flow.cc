@@ -3,6 +3,7 @@
 #include <dilatant/input_error.h>
 #include <dilatant/scene/two_phase_flow.h>
 
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 
 namespace dilatant
@@ -235,12 +236,12 @@ namespace dilatant
         : flow(flow)
         , state(state)
         , quadrature(FlowSystem<dim>::quadrature())
-        , phi_values(state.solid_fraction_dofs->get_fe(),
-                     quadrature,
-                     update_values | update_gradients)
+        , phi_values(state.solid_fraction_dofs->get_fe(), quadrature, update_values)
+        , phi_face_values(state.solid_fraction_dofs->get_fe(),
+                          QGauss<dim - 1>(3),
+                          update_values)
         , flow_values(state.flow_dofs->get_fe(), quadrature, update_values)
         , phi(quadrature.size())
-        , grad_phi(quadrature.size())
         , u_s(quadrature.size())
         , u_f(quadrature.size())
         , u_s_old(quadrature.size())
@@ -264,7 +265,6 @@ namespace dilatant
           state.solid_fraction_dofs);
         phi_values.reinit(phi_cell);
         phi_values.get_function_values(*state.solid_fraction, phi);
-        phi_values.get_function_gradients(*state.solid_fraction, grad_phi);
 
         const typename DoFHandler<dim>::active_cell_iterator flow_cell(
           &cell->get_triangulation(),
@@ -296,7 +296,6 @@ namespace dilatant
             // The Q1 interpolant of a field in [0, phi_rcp) stays in it.
             const double phi_q = std::max(phi[q], 0.);
             c.solid_fraction[q]          = phi_q;
-            c.solid_fraction_gradient[q] = grad_phi[q];
 
             c.solid_viscosity[q] =
               flow.solid_viscosity->value(points[q]) +
@@ -337,14 +336,33 @@ namespace dilatant
           }
       }
 
+      void
+      boundary_solid_fraction(
+        const typename Triangulation<dim>::active_cell_iterator &cell,
+        const unsigned int                                      face_no,
+        const std::vector<Point<dim>>                          &points,
+        std::vector<double> &solid_fraction) const override
+      {
+        const typename DoFHandler<dim>::active_cell_iterator phi_cell(
+          &cell->get_triangulation(),
+          cell->level(),
+          cell->index(),
+          state.solid_fraction_dofs);
+        phi_face_values.reinit(phi_cell, face_no);
+        AssertDimension(points.size(), phi_face_values.n_quadrature_points);
+        phi_face_values.get_function_values(*state.solid_fraction, solid_fraction);
+        for (double &phi : solid_fraction)
+          phi = std::max(phi, 0.);
+      }
+
     private:
       const TwoPhaseFlow<dim>                  &flow;
       const typename TwoPhaseFlow<dim>::State state;
       const Quadrature<dim>                     quadrature;
       mutable FEValues<dim>                     phi_values;
+      mutable FEFaceValues<dim>                 phi_face_values;
       mutable FEValues<dim>                     flow_values;
       mutable std::vector<double>               phi;
-      mutable std::vector<Tensor<1, dim>>       grad_phi;
       mutable std::vector<Tensor<1, dim>>       u_s, u_f, u_s_old, u_f_old,
         u_s_older, u_f_older;
     };

@@ -158,7 +158,6 @@ namespace dilatant
             const PointData d    = evaluate_point(points[k], settings);
             const double    beta = settings.drag;
             c.solid_fraction[k]          = d.phi;
-            c.solid_fraction_gradient[k] = d.grad_phi;
             c.solid_viscosity[k]         = d.eta_s;
             c.fluid_viscosity[k]         = d.eta_f;
             c.drag[k]                    = beta;
@@ -174,6 +173,16 @@ namespace dilatant
             c.mass_source[k] = d.phi * trace(d.grad_us) + d.grad_phi * d.us +
                                (1 - d.phi) * trace(d.grad_uf) - d.grad_phi * d.uf;
           }
+      }
+
+      void
+      boundary_solid_fraction(const typename Triangulation<dim>::active_cell_iterator &,
+                              const unsigned int,
+                              const std::vector<Point<dim>> &points,
+                              std::vector<double>           &phi) const override
+      {
+        for (unsigned int k = 0; k < points.size(); ++k)
+          phi[k] = manufactured(points[k][0], points[k][1], settings).phi;
       }
 
     private:

@@ -66,13 +66,8 @@ namespace dilatant
                     std::sin(3 * numbers::PI * y);
             const double t       = std::tanh((surface - y) / 0.05);
             const double phi     = 0.3005 + 0.2995 * t;
-            Tensor<1, dim> grad_phi;
-            const double   dt = 0.2995 * (1 - t * t) / 0.05;
-            grad_phi[0]       = dt * 0.2 * numbers::PI * std::cos(2 * numbers::PI * x);
-            grad_phi[1]       = -dt;
-            const double share = phi / 0.6;
-            c.solid_fraction[q]          = phi;
-            c.solid_fraction_gradient[q] = grad_phi;
+            const double share   = phi / 0.6;
+            c.solid_fraction[q]  = phi;
             c.fluid_viscosity[q]         = factor * eta_f * (1 - phi);
             c.solid_viscosity[q] = factor * (contrast * eta_f * share + 1e-4);
             // Engelund-like phi^3 growth plus the masking drag of clear fluid.
@@ -84,6 +79,17 @@ namespace dilatant
             c.fluid_force[q]    = Tensor<1, dim>();
             c.mass_source[q]    = 0;
           }
+      }
+
+      void
+      boundary_solid_fraction(const typename Triangulation<dim>::active_cell_iterator &,
+                              const unsigned int,
+                              const std::vector<Point<dim>> &points,
+                              std::vector<double>           &phi) const override
+      {
+        // Walls are no-slip here: the boundary term vanishes whatever phi.
+        std::fill(phi.begin(), phi.end(), 0.);
+        (void)points;
       }
 
     private:

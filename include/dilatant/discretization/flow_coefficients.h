@@ -18,7 +18,10 @@ namespace dilatant
    *           + beta (u_s - u_f) = f_s
    * Fluid:  m_f u_f + (a_f.grad) u_f - div(2 eta_f S(u_f)) + (1-phi) grad p
    *           + beta (u_f - u_s) = f_f
-   * Mixture continuity: div(phi u_s + (1-phi) u_f) = g
+   * Mixture continuity: div(phi u_s + (1-phi) u_f) = g, in weak form
+   *   int grad q . (phi u_s + (1-phi) u_f) - int_boundary q (...) . n
+   *     = int q g,
+   * so phi needs no derivative and may jump between cells.
    * with S(u) = sym grad u - (1/3) div u I the deviatoric strain rate.
    */
   template <int dim>
@@ -28,7 +31,6 @@ namespace dilatant
     resize(const unsigned int n_points)
     {
       solid_fraction.resize(n_points);
-      solid_fraction_gradient.resize(n_points);
       solid_viscosity.resize(n_points);
       fluid_viscosity.resize(n_points);
       drag.resize(n_points);
@@ -41,9 +43,8 @@ namespace dilatant
       fluid_advection.resize(n_points);
     }
 
-    /** phi and its gradient (units: none, 1/m). */
-    std::vector<double>                 solid_fraction;
-    std::vector<dealii::Tensor<1, dim>> solid_fraction_gradient;
+    /** phi (volume fraction; it may jump between cells). */
+    std::vector<double> solid_fraction;
     /** Dynamic viscosities eta_s, eta_f of the phase stresses (Pa s). */
     std::vector<double> solid_viscosity;
     std::vector<double> fluid_viscosity;
@@ -68,17 +69,30 @@ namespace dilatant
     std::vector<dealii::Tensor<1, dim>> fluid_advection;
   };
 
-  /** Fills FlowCoefficients on a cell. */
+  /** Fills FlowCoefficients on a cell, and phi on its boundary faces. */
   template <int dim>
   class FlowCoefficientModel
   {
   public:
     virtual ~FlowCoefficientModel() = default;
 
+    /** At the quadrature points of the flow system's cell quadrature. */
     virtual void
     evaluate(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
              const std::vector<dealii::Point<dim>> &points,
              FlowCoefficients<dim>                 &coefficients) const = 0;
+
+    /**
+     * phi at the quadrature points of face @p face_no (on the domain
+     * boundary) of @p cell, from the cell's side; the points are those of
+     * the flow system's face quadrature.
+     */
+    virtual void
+    boundary_solid_fraction(
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+      const unsigned int                     face_no,
+      const std::vector<dealii::Point<dim>> &points,
+      std::vector<double>                   &solid_fraction) const = 0;
   };
 } // namespace dilatant
 

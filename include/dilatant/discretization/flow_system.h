@@ -23,8 +23,11 @@ namespace dilatant
    * velocity u_f in Q2, excess pore pressure p in Q1 (Taylor-Hood), DoFs
    * numbered by block [u_s | u_f | p]. The equations are those of
    * FlowCoefficients; the pressure terms phi grad p and (1-phi) grad p are
-   * the adjoint of the mixture continuity, so the matrix is symmetric unless
-   * convection is present.
+   * the adjoint of the mixture continuity in its integrated form
+   * int grad q . (phi u_s + (1-phi) u_f) (plus a boundary term that only
+   * prescribed-velocity boundaries feel), so phi needs no gradient and the
+   * matrix is symmetric away from such boundaries unless convection is
+   * present.
    */
   template <int dim>
   class FlowSystem
