@@ -372,6 +372,15 @@ namespace dilatant
                    static_cast<unsigned long long>(std::accumulate(
                      blocks.begin(), blocks.end(), types::global_dof_index(0))));
     statistics.add("Solid volume per unit width (m^2)", solid_volume);
+    if (two_phase_flow.transport)
+      {
+        statistics.add("Step size limited by", step > 0 ? step_limit : "-");
+        statistics.add("Courant number", transport.courant_number);
+        statistics.add("Cells with phi set back to its bounds",
+                       static_cast<unsigned long long>(transport.limited_cells));
+        statistics.add("Solid volume added by setting back (m^2)",
+                       transport.limiter_volume);
+      }
     statistics.add("Picard iterations",
                    static_cast<unsigned long long>(flow.nonlinear_iterations));
     statistics.add("Linear solver iterations",
@@ -412,6 +421,14 @@ namespace dilatant
             << " m/s, max |u_f| = " << speeds.second << " m/s"
             << std::defaultfloat << std::endl;
       }
+    if (two_phase_flow.transport && step > 0)
+      log << "      transport: Courant number " << std::setprecision(3)
+          << transport.courant_number << " (step limited by " << step_limit
+          << "), phi set back in " << transport.limited_cells << " cells";
+    if (two_phase_flow.transport && step > 0 && transport.limited_cells > 0)
+      log << " (solid volume " << transport.limiter_volume << " m^2)";
+    if (two_phase_flow.transport && step > 0)
+      log << std::setprecision(6) << std::endl;
     if (reference_solution.enabled())
       log << "      reference: scaled errors u_s " << std::scientific
           << std::setprecision(2) << errors.solid_velocity << ", u_f "
@@ -453,10 +470,37 @@ namespace dilatant
     double previous_step_size = 0;
     while (!time_step_control.finished(time))
       {
-        const double step_size = time_step_control.next_step_size(time);
-        // Transport and closures come here; phi is fixed for now.
         flow_older = flow_old;
         flow_old   = flow_solution;
+
+        // Step size: the nominal one, cut by the Courant number of the
+        // solid, growing by at most 1.2 per step.
+        double step_size = time_step_control.next_step_size(time);
+        step_limit       = "time step";
+        if (two_phase_flow.transport)
+          {
+            const double courant_limited =
+              time_step_control.max_courant_number *
+              transport_system.stable_step_size(flow_system.get_dof_handler(),
+                                                flow_old);
+            if (courant_limited < step_size)
+              {
+                step_size  = courant_limited;
+                step_limit = "Courant number";
+              }
+          }
+        if (previous_step_size > 0 && step_size > 1.2 * previous_step_size)
+          {
+            step_size  = 1.2 * previous_step_size;
+            step_limit = "growth";
+          }
+
+        // Transport of phi by the solid velocity of the last step.
+        if (two_phase_flow.transport)
+          transport = transport_system.advance(flow_system.get_dof_handler(),
+                                               flow_old,
+                                               step_size,
+                                               rheology.law.random_close_packing);
         try
           {
             flow = solve_flow(step + 1, time + step_size, step_size,

@@ -99,6 +99,9 @@ namespace dilatant
     std::string output_directory;
     std::string expanded_parameters_prm;
     std::string expanded_parameters_json;
+    /** What limited the last step size, and what its transport did. */
+    std::string     step_limit = "time step";
+    TransportReport transport;
     /** Time and field file ("-" if none) of the last recorded step. */
     double      last_recorded_time = 0;
     std::string last_fields_file   = "-";

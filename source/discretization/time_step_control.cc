@@ -20,8 +20,18 @@ namespace dilatant
       prm.declare_entry("Time step",
                         "0.01",
                         Patterns::Double(0.),
-                        "Time step size; the last step is shortened to end "
-                        "exactly at the end time. Must be > 0. Units: s.");
+                        "Largest time step size; a step is shorter where the "
+                        "Courant number of the solid transport asks for it, "
+                        "and the last one ends exactly at the end time. Must "
+                        "be > 0. Units: s.");
+      prm.declare_entry("Maximum Courant number",
+                        "0.5",
+                        Patterns::Double(0., 1.),
+                        "Steps are cut so that the solid moves at most this "
+                        "fraction of a cell per step (Courant number of the "
+                        "upwind transport of phi, which stays non-negative "
+                        "up to 1); a step grows by at most a factor 1.2 "
+                        "over the previous one. Units: none.");
     }
     prm.leave_subsection();
   }
@@ -35,6 +45,11 @@ namespace dilatant
     {
       end_time  = prm.get_double("End time");
       step_size = prm.get_double("Time step");
+      max_courant_number = prm.get_double("Maximum Courant number");
+      require_entry(max_courant_number > 0,
+                    "Time stepping/Maximum Courant number",
+                    prm.get("Maximum Courant number"),
+                    "it must be > 0");
       require_entry(step_size > 0,
                     "Time stepping/Time step",
                     prm.get("Time step"),

@@ -91,6 +91,13 @@ namespace dilatant
                         "solid pressure of a laterally uniform settled bed, "
                         "whose gradient -phi (rho_s - rho_f) g e_y balances "
                         "the weight at every point.");
+      prm.declare_entry("Transport solid fraction",
+                        "true",
+                        Patterns::Bool(),
+                        "Whether phi moves with the solid velocity (upwind "
+                        "finite volumes, conservative). 'false' keeps the "
+                        "initial phi, e.g. to study a flow through a given "
+                        "bed; then nothing of the transport is computed.");
       prm.declare_entry("Maximum nonlinear iterations",
                         "20",
                         Patterns::Integer(1),
@@ -179,6 +186,7 @@ namespace dilatant
                     "convection needs inertia: set 'Inertia' to BDF1 or BDF2 "
                     "or 'Convection' to false");
       solid_pressure           = prm.get("Solid pressure");
+      transport                = prm.get_bool("Transport solid fraction");
       max_nonlinear_iterations = prm.get_integer("Maximum nonlinear iterations");
       nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
 

@@ -13,8 +13,8 @@
 //   exactly 0.6 * 0.06 * 0.04 = 1.44e-3 m^2 (per unit width), at any
 //   refinement.
 // - Column 0.06 m x 0.042 m: the top edge falls inside the fifth row of
-//   cells, the nodes at y = 0.04 are inside and those at y = 0.05 outside,
-//   so the interpolant holds 0.6 * 0.06 * (0.04 + 0.01/2) = 1.62e-3 m^2.
+//   cells, whose centres (y = 0.045) lie outside; phi is one value per cell,
+//   taken at its centre, so the field holds 0.6 * 0.06 * 0.04 = 1.44e-3 m^2.
 
 #include <dilatant/discretization/transport_system.h>
 #include <dilatant/mesh/tank_geometry.h>

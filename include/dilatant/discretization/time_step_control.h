@@ -26,8 +26,9 @@ namespace dilatant
     double
     next_step_size(const double time) const;
 
-    double end_time  = 0;
-    double step_size = 0;
+    double end_time           = 0;
+    double step_size          = 0;
+    double max_courant_number = 0.5;
   };
 } // namespace dilatant
 

@@ -4,16 +4,31 @@
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/fe/fe_dgq.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 namespace dilatant
 {
+  /** What one transport step did. */
+  struct TransportReport
+  {
+    /** Largest Courant number dt * (outflow rate of a cell) / |cell|. */
+    double       courant_number = 0;
+    /** Cells whose phi left [0, phi_max) and was set back, and the solid
+     *  volume that setting back added (negative: removed), m^2 in 2D. */
+    unsigned int limited_cells  = 0;
+    double       limiter_volume = 0;
+  };
+
   /**
-   * The solid volume fraction phi on its own mesh field. Its space is
-   * provisionally Q1; the transport scheme that moves it is chosen with the
-   * transport equations.
+   * The solid volume fraction phi, piecewise constant on the cells (FE_DGQ
+   * of degree 0), moved by the solid velocity with the conservative
+   * upwind finite-volume scheme
+   *   phi_K^{n+1} = phi_K^n - dt / |K| sum_faces int_f (u_s . n) phi_upwind,
+   * which conserves the solid volume exactly on a closed tank (each face
+   * flux leaves one cell and enters its neighbour) and keeps phi >= 0 while
+   * the Courant number is at most 1. Clear fluid (phi = 0) enters through
+   * inflow boundaries.
    */
   template <int dim>
   class TransportSystem
@@ -25,13 +40,34 @@ namespace dilatant
     void
     setup_dofs();
 
-    /** Set phi to the nodal interpolant of @p solid_fraction. */
+    /** Set phi to @p solid_fraction at the cell centres. */
     void
     interpolate_solid_fraction(const dealii::Function<dim> &solid_fraction);
 
     /** Integral of phi over the domain: solid volume (per unit width in 2D). */
     double
     solid_volume() const;
+
+    /**
+     * The largest step (s) for which the Courant number of the solid
+     * velocity (components 0..dim-1 of the ghosted @p flow_solution on
+     * @p flow_dofs) stays at most 1: 1 / max_K (outflow rate / |K|);
+     * infinity if nothing flows.
+     */
+    double
+    stable_step_size(const dealii::DoFHandler<dim>             &flow_dofs,
+                     const dealii::TrilinosWrappers::MPI::Vector &flow_solution) const;
+
+    /**
+     * One explicit upwind step of size @p dt with the solid velocity of
+     * @p flow_solution. Values that leave [0, @p max_solid_fraction) are
+     * set back to the nearest bound and counted.
+     */
+    TransportReport
+    advance(const dealii::DoFHandler<dim>             &flow_dofs,
+            const dealii::TrilinosWrappers::MPI::Vector &flow_solution,
+            const double                               dt,
+            const double                               max_solid_fraction);
 
     const dealii::DoFHandler<dim> &
     get_dof_handler() const
@@ -47,9 +83,8 @@ namespace dilatant
     }
 
   private:
-    dealii::FE_Q<dim>                     fe;
+    dealii::FE_DGQ<dim>                   fe;
     dealii::DoFHandler<dim>               dof_handler;
-    dealii::AffineConstraints<double>     constraints;
     dealii::TrilinosWrappers::MPI::Vector phi;
   };
 } // namespace dilatant

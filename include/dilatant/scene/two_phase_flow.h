@@ -85,6 +85,8 @@ namespace dilatant
 
     Inertia inertia    = Inertia::off;
     bool    convection = false;
+    /** Whether phi moves with the solid. */
+    bool transport = true;
     /** "none" or "lithostatic" (see the entry's documentation). */
     std::string solid_pressure = "none";
 
