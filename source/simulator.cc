@@ -495,32 +495,55 @@ namespace dilatant
             step_limit = "growth";
           }
 
-        // Transport of phi by the solid velocity of the last step.
-        if (two_phase_flow.transport)
-          transport = transport_system.advance(flow_system.get_dof_handler(),
-                                               flow_old,
-                                               step_size,
-                                               rheology.law.random_close_packing);
-        try
+        // Transport of phi by the solid velocity of the last step, then the
+        // flow; a step that fails is repeated from its start with half the
+        // step size, up to 'Maximum step cuts' times.
+        const TrilinosWrappers::MPI::Vector phi_at_start =
+          transport_system.solid_fraction();
+        for (unsigned int cut = 0;; ++cut)
           {
-            flow = solve_flow(step + 1, time + step_size, step_size,
-                              previous_step_size);
-          }
-        catch (const std::exception &failure)
-          {
-            // Keep the last good state on disk before stopping.
-            std::string saved = last_fields_file;
-            if (saved == "-")
+            if (two_phase_flow.transport)
+              transport =
+                transport_system.advance(flow_system.get_dof_handler(),
+                                         flow_old,
+                                         step_size,
+                                         rheology.law.random_close_packing);
+            try
               {
-                TrilinosWrappers::MPI::Vector shown = flow_old;
-                if (!boundary_conditions.pressure_is_prescribed())
-                  flow_system.set_pressure_mean(shown, 0.);
-                saved = write_fields(last_recorded_time, shown);
+                flow = solve_flow(step + 1, time + step_size, step_size,
+                                  previous_step_size);
+                break;
               }
-            throw std::runtime_error(
-              std::string(failure.what()) + " The run stops; the last good "
-              "state, t = " + format_number(last_recorded_time) + " s, is in '" +
-              output_directory + "/" + saved + "' and the statistics.");
+            catch (const std::exception &failure)
+              {
+                transport_system.set_solid_fraction(phi_at_start);
+                if (cut < time_step_control.max_step_cuts)
+                  {
+                    log << "      step to t = " << time + step_size
+                        << " s failed (" << failure.what()
+                        << "); repeating it with dt = " << step_size / 2
+                        << " s" << std::endl;
+                    step_size /= 2;
+                    step_limit = "step cut";
+                    continue;
+                  }
+                // Keep the last good state on disk before stopping.
+                std::string saved = last_fields_file;
+                if (saved == "-")
+                  {
+                    TrilinosWrappers::MPI::Vector shown = flow_old;
+                    if (!boundary_conditions.pressure_is_prescribed())
+                      flow_system.set_pressure_mean(shown, 0.);
+                    saved = write_fields(last_recorded_time, shown);
+                  }
+                throw std::runtime_error(
+                  std::string(failure.what()) +
+                  (cut > 0 ? " (after " + std::to_string(cut) + " step cuts)" :
+                             std::string()) +
+                  " The run stops; the last good state, t = " +
+                  format_number(last_recorded_time) + " s, is in '" +
+                  output_directory + "/" + saved + "' and the statistics.");
+              }
           }
         time += step_size;
         ++step;

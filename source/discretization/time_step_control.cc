@@ -32,6 +32,14 @@ namespace dilatant
                         "upwind transport of phi, which stays non-negative "
                         "up to 1); a step grows by at most a factor 1.2 "
                         "over the previous one. Units: none.");
+      prm.declare_entry("Maximum step cuts",
+                        "4",
+                        Patterns::Integer(0, 20),
+                        "A step whose flow solve fails (Picard iterations "
+                        "that do not converge, a solver failure) is repeated "
+                        "from its start with half the step size, at most "
+                        "this many times; then the run stops after writing "
+                        "its last good state.");
     }
     prm.leave_subsection();
   }
@@ -46,6 +54,7 @@ namespace dilatant
       end_time  = prm.get_double("End time");
       step_size = prm.get_double("Time step");
       max_courant_number = prm.get_double("Maximum Courant number");
+      max_step_cuts      = prm.get_integer("Maximum step cuts");
       require_entry(max_courant_number > 0,
                     "Time stepping/Maximum Courant number",
                     prm.get("Maximum Courant number"),

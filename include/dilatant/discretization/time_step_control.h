@@ -28,7 +28,8 @@ namespace dilatant
 
     double end_time           = 0;
     double step_size          = 0;
-    double max_courant_number = 0.5;
+    double       max_courant_number = 0.5;
+    unsigned int max_step_cuts      = 4;
   };
 } // namespace dilatant
 

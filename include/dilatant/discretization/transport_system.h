@@ -75,6 +75,13 @@ namespace dilatant
       return dof_handler;
     }
 
+    /** Replace phi (ghosted, same layout), e.g. to repeat a step. */
+    void
+    set_solid_fraction(const dealii::TrilinosWrappers::MPI::Vector &ghosted)
+    {
+      phi = ghosted;
+    }
+
     /** phi with ghost entries, for output and assembly. */
     const dealii::TrilinosWrappers::MPI::Vector &
     solid_fraction() const
