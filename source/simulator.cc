@@ -203,6 +203,9 @@ namespace dilatant
     const unsigned int max_iterations = two_phase_flow.max_nonlinear_iterations;
     for (unsigned int k = 0;; ++k)
       {
+        // Coefficients that do not depend on the velocities need one solve.
+        if (k > 0 && !two_phase_flow.is_nonlinear())
+          break;
         const auto coefficients = two_phase_flow.coefficients(state);
         flow_system.assemble(*coefficients, block_preconditioner);
         const auto &A = flow_system.get_matrix();
@@ -223,9 +226,7 @@ namespace dilatant
             constraints.set_zero(Au);
             constraints.set_zero(b_free);
             const double scale = std::max(b_free.l2_norm(), Au.l2_norm());
-            if (!two_phase_flow.is_nonlinear() ||
-                residual.l2_norm() <=
-                  two_phase_flow.nonlinear_tolerance * scale)
+            if (residual.l2_norm() <= two_phase_flow.nonlinear_tolerance * scale)
               break;
             if (k == max_iterations)
               throw std::runtime_error(
