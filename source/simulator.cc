@@ -453,6 +453,22 @@ namespace dilatant
           << expanded_parameters_prm;
         std::ofstream(output_directory + "/parameters.json")
           << expanded_parameters_json;
+        if (initial_state.is_lithostatic())
+          {
+            // The initial column as computed, for plots and checks.
+            const auto   &column = initial_state.lithostatic_profile();
+            std::ofstream profile(output_directory + "/lithostatic_column.txt");
+            profile << "# Lithostatic column at phi_pl = "
+                    << initial_state.initial_plastic_fraction
+                    << "\n# depth below the column top (m), height above the "
+                       "bottom (m), solid fraction, contact pressure (Pa)\n"
+                    << std::setprecision(10);
+            for (std::size_t i = 0; i < column.depth.size(); ++i)
+              profile << column.depth[i] << ' '
+                      << geometry.column_height - column.depth[i] << ' '
+                      << column.solid_fraction[i] << ' '
+                      << column.contact_pressure[i] << '\n';
+          }
       }
     field_output.initialize(output_directory, comm);
 

@@ -61,6 +61,12 @@ namespace dilatant
                         number(d.shear_pressure_guard), Patterns::Double(0., 1.),
                         "Guard: p_inf = rho_f nu_f |S| / max(|phi_c/phi - 1|, "
                         "this)^2. Must be > 0. Units: none.");
+      prm.declare_entry("Shear-induced pressure solid fraction floor",
+                        number(d.shear_pressure_min_fraction),
+                        Patterns::Double(0., 1.),
+                        "Guard: p_inf uses max(phi, this), so that it stays "
+                        "finite (and tiny) in clear fluid. Must be > 0. "
+                        "Units: none.");
       prm.declare_entry("Mixture viscosity maximum packing",
                         number(d.mixture_max_packing), Patterns::Double(0., 1.),
                         "phi_max of nu_mix = nu_f (1 + 2.5 phi / (1 - "
@@ -96,6 +102,8 @@ namespace dilatant
       law.contact_guard_distance =
         prm.get_double("Contact pressure guard distance");
       law.shear_pressure_guard = prm.get_double("Shear-induced pressure guard");
+      law.shear_pressure_min_fraction =
+        prm.get_double("Shear-induced pressure solid fraction floor");
       law.mixture_max_packing = prm.get_double("Mixture viscosity maximum packing");
       law.mixture_guard       = prm.get_double("Mixture viscosity guard");
 
@@ -107,6 +115,8 @@ namespace dilatant
             {"Viscous number pressure floor", law.pressure_floor},
             {"Contact pressure guard distance", law.contact_guard_distance},
             {"Shear-induced pressure guard", law.shear_pressure_guard},
+            {"Shear-induced pressure solid fraction floor",
+             law.shear_pressure_min_fraction},
             {"Mixture viscosity guard", law.mixture_guard}})
         require_entry(value > 0, path + entry, prm.get(entry), "it must be > 0");
       require_entry(law.critical_solid_fraction < law.random_close_packing,

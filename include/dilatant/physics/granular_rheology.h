@@ -42,8 +42,10 @@ namespace dilatant
        * so it stays finite at and beyond phi_rcp.
        */
       double contact_guard_distance = 5e-3;
-      /** Guard: p_inf uses max(|phi_c/phi - 1|, this) (and phi >= 1e-3). */
+      /** Guard: p_inf uses max(|phi_c/phi - 1|, this) ... */
       double shear_pressure_guard = 1e-2;
+      /** ... and max(phi, this) (no grains, no shear-induced pressure). */
+      double shear_pressure_min_fraction = 1e-3;
       /** Mixture viscosity: phi_max, and the floor of 1 - phi/phi_max. */
       double mixture_max_packing = 0.625;
       double mixture_guard       = 1e-2;
@@ -174,7 +176,7 @@ namespace dilatant
      * Stationary shear-induced pressure p_inf = rho_f nu_f |S| (phi_c/phi -
      * 1)^-2 (Pa), the inverse of phi_inf(I_v); the distance |phi_c/phi - 1|
      * is floored at the guard (p_inf at most rho_f nu_f |S| / guard^2), and
-     * phi at 1e-3.
+     * phi at shear_pressure_min_fraction.
      */
     inline double
     stationary_shear_pressure(const GranularRheology &r,
@@ -183,7 +185,9 @@ namespace dilatant
                               const double            phi)
     {
       const double distance =
-        std::max(std::abs(r.critical_solid_fraction / std::max(phi, 1e-3) - 1),
+        std::max(std::abs(r.critical_solid_fraction /
+                            std::max(phi, r.shear_pressure_min_fraction) -
+                          1),
                  r.shear_pressure_guard);
       return fluid_dynamic_viscosity * shear_rate / (distance * distance);
     }
