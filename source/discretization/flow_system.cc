@@ -43,7 +43,7 @@ namespace dilatant
     owned_dofs = dof_handler.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
 
-    make_constraints(boundary_constraints, fix_pressure_constant);
+    update_constraints(boundary_constraints, fix_pressure_constant);
 
     // Every component couples with every other. The system has no
     // pressure-pressure entries, but the block preconditioner (same
@@ -73,8 +73,9 @@ namespace dilatant
 
   template <int dim>
   void
-  FlowSystem<dim>::make_constraints(const ConstraintBuilder &boundary_constraints,
-                                    const bool fix_pressure_constant)
+  FlowSystem<dim>::update_constraints(
+    const ConstraintBuilder &boundary_constraints,
+    const bool               fix_pressure_constant)
   {
     constraints.clear();
     constraints.reinit(relevant_dofs);
@@ -92,17 +93,6 @@ namespace dilatant
       }
     constraints.close();
 
-  }
-
-
-
-  template <int dim>
-  void
-  FlowSystem<dim>::update_constraints(
-    const ConstraintBuilder &boundary_constraints,
-    const bool               fix_pressure_constant)
-  {
-    make_constraints(boundary_constraints, fix_pressure_constant);
   }
 
 

@@ -1,3 +1,4 @@
+#include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/transport_system.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -67,16 +68,16 @@ namespace dilatant
   namespace
   {
     /**
-     * Calls @p f(cell, face_no, flux) for every face of every locally owned
-     * cell, flux = int_f u_s . n (m^2/s in 2D) with n the cell's outward
+     * Calls @p f(cell, fluxes) for every locally owned cell, fluxes[f] =
+     * int_face u_s . n (m^2/s in 2D) over face f, n the cell's outward
      * normal. The flow and phi DoF handlers share the triangulation.
      */
     template <int dim, typename F>
     void
-    for_each_face_flux(const DoFHandler<dim>               &phi_dofs,
-                       const DoFHandler<dim>               &flow_dofs,
-                       const TrilinosWrappers::MPI::Vector &flow_solution,
-                       const F                             &f)
+    for_each_cell_fluxes(const DoFHandler<dim>               &phi_dofs,
+                         const DoFHandler<dim>               &flow_dofs,
+                         const TrilinosWrappers::MPI::Vector &flow_solution,
+                         const F                             &f)
     {
       const QGauss<dim - 1> quadrature(3);
       FEFaceValues<dim>     face_values(flow_dofs.get_fe(),
@@ -85,20 +86,21 @@ namespace dilatant
                                       update_JxW_values);
       std::vector<Tensor<1, dim>>      u_s(quadrature.size());
       const FEValuesExtractors::Vector solid(0);
+      std::vector<double>              fluxes(GeometryInfo<dim>::faces_per_cell);
       for (const auto &cell : phi_dofs.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            const typename DoFHandler<dim>::active_cell_iterator flow_cell(
-              &cell->get_triangulation(), cell->level(), cell->index(), &flow_dofs);
+            const auto flow_cell = dof_cell<dim>(cell, flow_dofs);
             for (const unsigned int face_no : cell->face_indices())
               {
                 face_values.reinit(flow_cell, face_no);
                 face_values[solid].get_function_values(flow_solution, u_s);
-                double flux = 0;
+                fluxes[face_no] = 0;
                 for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  flux += (u_s[q] * face_values.normal_vector(q)) * face_values.JxW(q);
-                f(cell, face_no, flux);
+                  fluxes[face_no] +=
+                    (u_s[q] * face_values.normal_vector(q)) * face_values.JxW(q);
               }
+            f(cell, fluxes);
           }
     }
   } // namespace
@@ -111,27 +113,15 @@ namespace dilatant
     const DoFHandler<dim>               &flow_dofs,
     const TrilinosWrappers::MPI::Vector &flow_solution) const
   {
-    // Outflow rate per cell volume, accumulated face by face.
-    double                                         worst = 0;
-    typename DoFHandler<dim>::active_cell_iterator current;
-    bool                                           have_current = false;
-    double                                         outflow      = 0;
-    const auto finish = [&]() {
-      if (have_current)
-        worst = std::max(worst, outflow / current->measure());
-    };
-    for_each_face_flux(dof_handler, flow_dofs, flow_solution,
-                       [&](const auto &cell, const unsigned int, const double flux) {
-                         if (!have_current || cell != current)
-                           {
-                             finish();
-                             current      = cell;
-                             have_current = true;
-                             outflow      = 0;
-                           }
-                         outflow += std::max(flux, 0.);
-                       });
-    finish();
+    // Largest outflow rate per cell volume.
+    double worst = 0;
+    for_each_cell_fluxes(dof_handler, flow_dofs, flow_solution,
+                         [&](const auto &cell, const std::vector<double> &fluxes) {
+                           double outflow = 0;
+                           for (const double flux : fluxes)
+                             outflow += std::max(flux, 0.);
+                           worst = std::max(worst, outflow / cell->measure());
+                         });
     worst = Utilities::MPI::max(worst, dof_handler.get_communicator());
     return worst > 0 ? 1 / worst : std::numeric_limits<double>::infinity();
   }
@@ -150,48 +140,35 @@ namespace dilatant
     TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(), comm);
     std::vector<types::global_dof_index> index(1), neighbor_index(1);
 
-    // Net outflow of phi per cell, and the outflow rate for the Courant number.
-    typename DoFHandler<dim>::active_cell_iterator current;
-    bool   have_current = false;
-    double change = 0, outflow = 0;
-    const auto finish = [&]() {
-      if (!have_current)
-        return;
-      const double volume = current->measure();
-      current->get_dof_indices(index);
-      next[index[0]]        = phi[index[0]] - dt * change / volume;
-      report.courant_number = std::max(report.courant_number, dt * outflow / volume);
-    };
-    for_each_face_flux(
+    for_each_cell_fluxes(
       dof_handler, flow_dofs, flow_solution,
-      [&](const auto &cell, const unsigned int face_no, const double flux) {
-        if (!have_current || cell != current)
-          {
-            finish();
-            current      = cell;
-            have_current = true;
-            change = outflow = 0;
-          }
+      [&](const auto &cell, const std::vector<double> &fluxes) {
         cell->get_dof_indices(index);
-        double upwind = phi[index[0]];
-        if (flux < 0)
+        const double own    = phi[index[0]];
+        double       change = 0, outflow = 0;
+        for (const unsigned int face_no : cell->face_indices())
           {
-            // Inflow: from the neighbour, or clear fluid from outside.
-            upwind = 0;
-            if (!cell->at_boundary(face_no))
+            const double flux = fluxes[face_no];
+            if (flux >= 0)
               {
+                outflow += flux;
+                change += flux * own;
+              }
+            else if (!cell->at_boundary(face_no))
+              {
+                // Inflow from the neighbour; through the domain boundary
+                // clear fluid (phi = 0) enters.
                 AssertThrow(!cell->neighbor(face_no)->has_children(),
                             ExcMessage("Transport on adaptive meshes is not "
                                        "implemented yet."));
                 cell->neighbor(face_no)->get_dof_indices(neighbor_index);
-                upwind = phi[neighbor_index[0]];
+                change += flux * phi[neighbor_index[0]];
               }
           }
-        else
-          outflow += flux;
-        change += flux * upwind;
+        const double volume   = cell->measure();
+        next[index[0]]        = own - dt * change / volume;
+        report.courant_number = std::max(report.courant_number, dt * outflow / volume);
       });
-    finish();
     next.compress(VectorOperation::insert);
 
     // Bounds: count and set back what leaves [0, phi_max).

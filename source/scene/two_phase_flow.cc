@@ -1,3 +1,4 @@
+#include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/flow_system.h>
 #include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
@@ -266,19 +267,11 @@ namespace dilatant
                FlowCoefficients<dim>         &c) const override
       {
         AssertDimension(points.size(), quadrature.size());
-        const typename DoFHandler<dim>::active_cell_iterator phi_cell(
-          &cell->get_triangulation(),
-          cell->level(),
-          cell->index(),
-          state.solid_fraction_dofs);
+        const auto phi_cell = dof_cell<dim>(cell, *state.solid_fraction_dofs);
         phi_values.reinit(phi_cell);
         phi_values.get_function_values(*state.solid_fraction, phi);
 
-        const typename DoFHandler<dim>::active_cell_iterator flow_cell(
-          &cell->get_triangulation(),
-          cell->level(),
-          cell->index(),
-          state.flow_dofs);
+        const auto flow_cell = dof_cell<dim>(cell, *state.flow_dofs);
         flow_values.reinit(flow_cell);
         const FEValuesExtractors::Vector solid(0), fluid(dim);
         flow_values[solid].get_function_values(*state.iterate, u_s);
@@ -351,11 +344,7 @@ namespace dilatant
         const std::vector<Point<dim>>                          &points,
         std::vector<double> &solid_fraction) const override
       {
-        const typename DoFHandler<dim>::active_cell_iterator phi_cell(
-          &cell->get_triangulation(),
-          cell->level(),
-          cell->index(),
-          state.solid_fraction_dofs);
+        const auto phi_cell = dof_cell<dim>(cell, *state.solid_fraction_dofs);
         phi_face_values.reinit(phi_cell, face_no);
         AssertDimension(points.size(), phi_face_values.n_quadrature_points);
         phi_face_values.get_function_values(*state.solid_fraction, solid_fraction);

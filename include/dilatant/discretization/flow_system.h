@@ -159,10 +159,6 @@ namespace dilatant
                       const double                           mean) const;
 
   private:
-    void
-    make_constraints(const ConstraintBuilder &boundary_constraints,
-                     const bool               fix_pressure_constant);
-
     dealii::FESystem<dim>                        fe;
     dealii::DoFHandler<dim>                      dof_handler;
     std::vector<dealii::types::global_dof_index> n_dofs_per_block;
