@@ -110,6 +110,7 @@ namespace dilatant
     transport_system.setup_dofs();
     transport_system.interpolate_solid_fraction(
       typename InitialState<dim>::SolidFraction(initial_state, geometry));
+    initial_solid_fraction = transport_system.solid_fraction();
   }
 
 
@@ -192,6 +193,8 @@ namespace dilatant
     state.time                = time;
     state.step_size           = step_size;
     state.bdf = two_phase_flow.bdf_weights(step_size, previous_step_size, step);
+    state.rheology         = &rheology.law;
+    state.plastic_fraction = initial_state.initial_plastic_fraction;
 
     const bool block_preconditioner = flow_solver.needs_block_preconditioner();
     const std::vector<std::vector<bool>> constant_modes =
@@ -297,6 +300,27 @@ namespace dilatant
 
 
   template <int dim>
+  Vector<float>
+  Simulator<dim>::cell_contact_pressure() const
+  {
+    Vector<float> p_c(triangulation.n_active_cells());
+    std::vector<types::global_dof_index> index(1);
+    for (const auto &cell :
+         transport_system.get_dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(index);
+          p_c[cell->active_cell_index()] = physics::contact_pressure(
+            rheology.law,
+            transport_system.solid_fraction()[index[0]],
+            initial_state.initial_plastic_fraction);
+        }
+    return p_c;
+  }
+
+
+
+  template <int dim>
   std::string
   Simulator<dim>::write_fields(const double                         time,
                                const TrilinosWrappers::MPI::Vector &shown)
@@ -323,6 +347,12 @@ namespace dilatant
     Vector<float> subdomain(triangulation.n_active_cells());
     subdomain = triangulation.locally_owned_subdomain();
     data_out.add_data_vector(subdomain, "subdomain");
+    Vector<float> contact_pressure;
+    if (two_phase_flow.uses_contact_pressure())
+      {
+        contact_pressure = cell_contact_pressure();
+        data_out.add_data_vector(contact_pressure, "contact_pressure");
+      }
     data_out.build_patches(2);
     return field_output.write(data_out, time);
   }
@@ -375,6 +405,14 @@ namespace dilatant
     statistics.add("Solid volume per unit width (m^2)", solid_volume);
     if (two_phase_flow.transport)
       {
+        double change = 0;
+        for (const auto i :
+             transport_system.get_dof_handler().locally_owned_dofs())
+          change = std::max(change,
+                            std::abs(transport_system.solid_fraction()[i] -
+                                     initial_solid_fraction[i]));
+        statistics.add("Largest change of phi since t = 0",
+                       Utilities::MPI::max(change, comm));
         statistics.add("Step size limited by", step > 0 ? step_limit : "-");
         statistics.add("Courant number", transport.courant_number);
         statistics.add("Cells with phi set back to its bounds",
@@ -390,6 +428,12 @@ namespace dilatant
                    static_cast<unsigned long long>(flow.factorizations));
     statistics.add("Max solid speed (m/s)", speeds.first);
     statistics.add("Max fluid speed (m/s)", speeds.second);
+    if (two_phase_flow.uses_contact_pressure())
+      {
+        const Vector<float> p_c = cell_contact_pressure();
+        statistics.add("Max contact pressure (Pa)",
+                       Utilities::MPI::max(double(p_c.linfty_norm()), comm));
+      }
     if (reference_solution.enabled())
       {
         statistics.add("Solid velocity error (scaled)", errors.solid_velocity);
@@ -512,28 +556,42 @@ namespace dilatant
             step_limit = "growth";
           }
 
-        // Transport of phi by the solid velocity of the last step, then the
-        // flow; a step that fails is repeated from its start with half the
-        // step size, up to 'Maximum step cuts' times.
+        // The flow of the step with phi at its start (the contact pressure
+        // implicit in it), then phi moved by the new solid velocity; a step
+        // that fails is repeated from its start with half the step size, up
+        // to 'Maximum step cuts' times.
         const TrilinosWrappers::MPI::Vector phi_at_start =
           transport_system.solid_fraction();
         for (unsigned int cut = 0;; ++cut)
           {
-            if (two_phase_flow.transport)
-              transport =
-                transport_system.advance(flow_system.get_dof_handler(),
-                                         flow_old,
-                                         step_size,
-                                         rheology.law.random_close_packing);
             try
               {
                 flow = solve_flow(step + 1, time + step_size, step_size,
                                   previous_step_size);
+                if (two_phase_flow.transport)
+                  {
+                    TrilinosWrappers::MPI::Vector new_flow =
+                      flow_system.make_ghosted_vector();
+                    new_flow  = flow_solution;
+                    transport = transport_system.advance(
+                      flow_system.get_dof_handler(),
+                      new_flow,
+                      step_size,
+                      rheology.law.random_close_packing);
+                    // The step size came from the old velocity; the upwind
+                    // update is only bounded up to Courant number 1.
+                    if (transport.courant_number > 1)
+                      throw std::runtime_error(
+                        "the Courant number of the new solid velocity is " +
+                        format_number(transport.courant_number) +
+                        " (above 1)");
+                  }
                 break;
               }
             catch (const std::exception &failure)
               {
                 transport_system.set_solid_fraction(phi_at_start);
+                flow_solution = flow_old;
                 if (cut < time_step_control.max_step_cuts)
                   {
                     log << "      step to t = " << time + step_size

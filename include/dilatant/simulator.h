@@ -80,6 +80,10 @@ namespace dilatant
                const double       step_size,
                const double       previous_step_size);
 
+    /** p_c(phi, phi_pl) of the locally owned cells (0 elsewhere). */
+    dealii::Vector<float>
+    cell_contact_pressure() const;
+
     /** Write the fields (flow solution @p shown, owned) for @p time. */
     std::string
     write_fields(const double                                 time,
@@ -107,6 +111,8 @@ namespace dilatant
     std::string last_fields_file   = "-";
     /** Solid volume at t = 0, the reference of the conservation check. */
     double initial_solid_volume = 0;
+    /** phi at t = 0, for the largest change of phi since then. */
+    dealii::TrilinosWrappers::MPI::Vector initial_solid_fraction;
 
     TankGeometry<dim>  geometry;
     MeshRefinement     mesh_refinement;
@@ -125,7 +131,7 @@ namespace dilatant
     TransportSystem<dim>                              transport_system;
 
     /**
-     * Flow solution [u_s | u_f | p] of the last step, owned entries, with
+     * Flow solution [u_s | u_f | p (| p_c)] of the last step, owned entries, with
      * the pressure in the gauge of the solver (pinned DoF when no boundary
      * sets the level), and the two before it (ghosted) for BDF.
      */

@@ -134,6 +134,10 @@ namespace dilatant
                                        update_JxW_values);
     std::vector<double>   face_phi(face_quadrature.size());
     const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+    // Per cell, for the contact pressure: the outward flux of each solid
+    // shape function (= the integral of its divergence) and the
+    // face-flux form of the grain weight.
+    std::vector<double> solid_flux(dofs_per_cell), weight_work(dofs_per_cell);
 
     const FEValuesExtractors::Vector solid(0), fluid(dim);
     const FEValuesExtractors::Scalar pressure(2 * dim);
@@ -240,6 +244,48 @@ namespace dilatant
                                   c.mass_source[k] * q[i]) *
                                  JxW;
                 }
+            }
+
+          // The contact pressure, cell-wise: -int p_c div v_s with p_c =
+          // p_c^start - zeta (mean div u_s), and the grain weight w through
+          // the face fluxes, sum_F int_F (v_s.n) w.(x_F - x_K) (the weight
+          // tested with the lowest-order Raviart-Thomas interpolant of v_s):
+          // then p_c jumps between cells by the weight between their
+          // centres, and a bed at rest is an exact discrete equilibrium.
+          if (c.contact)
+            {
+              std::fill(solid_flux.begin(), solid_flux.end(), 0.);
+              std::fill(weight_work.begin(), weight_work.end(), 0.);
+              for (const unsigned int face_no : cell->face_indices())
+                {
+                  fe_face_values.reinit(cell, face_no);
+                  const double lever =
+                    c.grain_weight * (cell->face(face_no)->center() - cell->center());
+                  for (unsigned int k = 0; k < face_quadrature.size(); ++k)
+                    {
+                      const Tensor<1, dim> &n   = fe_face_values.normal_vector(k);
+                      const double          JxW = fe_face_values.JxW(k);
+                      for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                        {
+                          const double flux =
+                            (fe_face_values[solid].value(i, k) * n) * JxW;
+                          solid_flux[i] += flux;
+                          weight_work[i] += flux * lever;
+                        }
+                    }
+                }
+              const double zeta_per_volume =
+                c.contact_bulk_viscosity / cell->measure();
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                if (solid_flux[i] != 0)
+                  {
+                    cell_rhs(i) += c.contact_pressure_start * solid_flux[i] +
+                                   weight_work[i];
+                    if (zeta_per_volume != 0)
+                      for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                        cell_matrix(i, j) +=
+                          zeta_per_volume * solid_flux[i] * solid_flux[j];
+                  }
             }
 
           // Boundary part of the continuity: -q (phi u_s + (1-phi) u_f).n.

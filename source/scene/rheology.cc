@@ -32,6 +32,16 @@ namespace dilatant
                         Patterns::Double(0.),
                         "E of p_c = E (phi - phi_pl)^3 / (phi_rcp - phi)^5. "
                         "The paper uses 0.1 to 100 Pa. Units: Pa.");
+      prm.declare_entry("Contact pressure law", "paper",
+                        Patterns::Selection("paper|linear"),
+                        "'paper': p_c = E (phi - phi_pl)^3 / (phi_rcp - phi)^5 "
+                        "for phi >= phi_pl. 'linear': p_c = M (phi - phi_pl) "
+                        "for phi >= phi_pl, with M the 'Linear contact "
+                        "modulus' (for verification against linear "
+                        "consolidation theory).");
+      prm.declare_entry("Linear contact modulus", number(d.linear_contact_modulus),
+                        Patterns::Double(0.),
+                        "M of the linear contact pressure law. Units: Pa.");
       prm.declare_entry("Dilatancy factor", number(d.dilatancy_factor),
                         Patterns::Double(0.),
                         "K1 of delta = K1 (phi - phi_inf). Units: none.");
@@ -92,6 +102,8 @@ namespace dilatant
       law.critical_solid_fraction  = prm.get_double("Critical solid fraction");
       law.random_close_packing     = prm.get_double("Random close packing");
       law.contact_modulus          = prm.get_double("Contact modulus");
+      law.linear_contact_law = prm.get("Contact pressure law") == "linear";
+      law.linear_contact_modulus = prm.get_double("Linear contact modulus");
       law.dilatancy_factor         = prm.get_double("Dilatancy factor");
       law.relaxation_factor =
         prm.get_double("Shear-induced pressure relaxation factor");

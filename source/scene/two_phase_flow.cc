@@ -84,14 +84,18 @@ namespace dilatant
                         "Picard iterations. Needs Inertia other than 'off'.");
       prm.declare_entry("Solid pressure",
                         "none",
-                        Patterns::Selection("none|lithostatic"),
+                        Patterns::Selection("none|lithostatic|contact pressure"),
                         "Stress that carries the buoyant weight of the "
-                        "grains until the granular rheology provides the "
-                        "contact pressure. 'none': the weight is carried by "
-                        "drag and viscous stress only. 'lithostatic': the "
-                        "solid pressure of a laterally uniform settled bed, "
-                        "whose gradient -phi (rho_s - rho_f) g e_y balances "
-                        "the weight at every point.");
+                        "grains. 'contact pressure': the contact pressure "
+                        "p_c(phi, phi_pl) of 'Granular rheology', per cell, "
+                        "linearised implicitly in each step (no elastic "
+                        "time-step limit), against the grain weight applied "
+                        "through the cell faces (doc/model.md). 'none': the "
+                        "weight is carried by drag and viscous stress only. "
+                        "'lithostatic': a stand-in for tests of the flow "
+                        "alone, the solid pressure of a laterally uniform "
+                        "settled bed, whose gradient -phi (rho_s - rho_f) g "
+                        "e_y balances the weight at every point.");
       prm.declare_entry("Transport solid fraction",
                         "true",
                         Patterns::Bool(),
@@ -315,6 +319,23 @@ namespace dilatant
               c.solid_force[q] -= phi_q * (rho_s - rho_f) * down;
             c.fluid_force[q] = Tensor<1, dim>();
             c.mass_source[q] = 0;
+            if (q == 0 && flow.uses_contact_pressure())
+              {
+                // phi is constant in the cell (DG0); the weight moves from
+                // the volume force to the face-flux form.
+                const auto &law = *state.rheology;
+                c.contact = true;
+                c.grain_weight = c.solid_force[q];
+                c.contact_pressure_start =
+                  physics::contact_pressure(law, phi_q, state.plastic_fraction);
+                c.contact_bulk_viscosity =
+                  state.step_size * phi_q *
+                  physics::contact_pressure_derivative(law,
+                                                       phi_q,
+                                                       state.plastic_fraction);
+              }
+            if (flow.uses_contact_pressure())
+              c.solid_force[q] = Tensor<1, dim>();
 
             c.solid_mass[q] = c.fluid_mass[q] = 0;
             if (inertia)

@@ -67,6 +67,23 @@ namespace dilatant
     bool                                advection = false;
     std::vector<dealii::Tensor<1, dim>> solid_advection;
     std::vector<dealii::Tensor<1, dim>> fluid_advection;
+
+    /**
+     * The contact pressure of the grains, one value per cell (phi is
+     * constant in a cell), and the weight it carries. With contact = true
+     * the solid momentum gets grad p_c, with p_c at the end of the step
+     * linearised implicitly,
+     *   p_c = contact_pressure_start - contact_bulk_viscosity * mean div u_s,
+     * i.e. p_c(phi^n) - dt phi dp_c/dphi div u_s (Pa, Pa s), and the grain
+     * weight (N m^-3, then not part of solid_force) acts through the face
+     * fluxes of the solid velocity (see doc/model.md, "Contact pressure").
+     * Both act on the cell-mean divergence and the face fluxes only, so a
+     * cell-wise p_c balances a cell-wise weight exactly.
+     */
+    bool                   contact                = false;
+    double                 contact_pressure_start = 0;
+    double                 contact_bulk_viscosity = 0;
+    dealii::Tensor<1, dim> grain_weight;
   };
 
   /** Fills FlowCoefficients on a cell, and phi on its boundary faces. */

@@ -26,6 +26,12 @@ namespace dilatant
       double random_close_packing = 0.625;
       /** E of the contact pressure law (Pa). */
       double contact_modulus = 100;
+      /**
+       * Verification only: p_c = M (phi - phi_pl) for phi >= phi_pl instead
+       * of the paper's law, with M = linear_contact_modulus (Pa).
+       */
+      bool   linear_contact_law     = false;
+      double linear_contact_modulus = 1e6;
       /** K1 of the dilatancy coefficient, K2 of the p_ss relaxation. */
       double dilatancy_factor  = 40;
       double relaxation_factor = 1;
@@ -95,6 +101,8 @@ namespace dilatant
     inline double
     contact_pressure(const GranularRheology &r, const double phi, const double phi_pl)
     {
+      if (r.linear_contact_law)
+        return r.linear_contact_modulus * std::max(phi - phi_pl, 0.);
       const double phi_star = r.random_close_packing - r.contact_guard_distance;
       if (phi <= phi_star)
         return internal::contact_law(r, phi, phi_pl);
@@ -109,6 +117,8 @@ namespace dilatant
                                 const double            phi,
                                 const double            phi_pl)
     {
+      if (r.linear_contact_law)
+        return phi >= phi_pl ? r.linear_contact_modulus : 0.;
       const double phi_star = r.random_close_packing - r.contact_guard_distance;
       return internal::contact_law_derivative(r, std::min(phi, phi_star), phi_pl);
     }

@@ -4,6 +4,7 @@
 #include <dilatant/discretization/flow_coefficients.h>
 #include <dilatant/physics/clear_fluid.h>
 #include <dilatant/physics/drag.h>
+#include <dilatant/physics/granular_rheology.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
@@ -59,6 +60,9 @@ namespace dilatant
        * all zero without inertia.
        */
       std::array<double, 3> bdf = {{0, 0, 0}};
+      /** The packing law and phi_pl, for 'Solid pressure = contact pressure'. */
+      const physics::GranularRheology *rheology         = nullptr;
+      double                           plastic_fraction = 0;
     };
 
     /** BDF weights for this step, from the current and previous step sizes. */
@@ -87,8 +91,14 @@ namespace dilatant
     bool    convection = false;
     /** Whether phi moves with the solid. */
     bool transport = true;
-    /** "none" or "lithostatic" (see the entry's documentation). */
+    /** "none", "lithostatic" or "contact pressure" (see the entry). */
     std::string solid_pressure = "none";
+
+    bool
+    uses_contact_pressure() const
+    {
+      return solid_pressure == "contact pressure";
+    }
 
     /** Solid viscosity eta_s(x, y, t) (Pa s). */
     std::shared_ptr<dealii::FunctionParser<dim>> solid_viscosity;
