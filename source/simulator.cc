@@ -8,6 +8,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <dilatant/input_error.h>
 
+#include <algorithm>
 #include <fstream>
 #include <cmath>
 #include <iomanip>
@@ -41,6 +42,7 @@ namespace dilatant
     Rheology::declare_parameters(prm);
     FlowSolver::declare_parameters(prm);
     ReferenceSolution<dim>::declare_parameters(prm);
+    Probes<dim>::declare_parameters(prm);
   }
 
 
@@ -71,7 +73,17 @@ namespace dilatant
                            two_phase_flow.fluid_density) *
                             two_phase_flow.gravity);
     flow_solver.parse_parameters(prm);
+    flow_system.use_contact_pressure(two_phase_flow.uses_contact_pressure());
     reference_solution.parse_parameters(prm);
+    probes.parse_parameters(prm);
+    for (const auto &p : probes.points())
+      require_entry(p[0] >= 0 && p[0] <= geometry.tank_length && p[1] >= 0 &&
+                      p[1] <= geometry.tank_height,
+                    "Probes/Pore pressure points",
+                    prm.get(std::vector<std::string>{"Probes"}, "Pore pressure points"),
+                    "every point must lie in the tank [0, " +
+                      format_number(geometry.tank_length) + "] x [0, " +
+                      format_number(geometry.tank_height) + "] m");
 
     std::ostringstream prm_text, json_text;
     prm.print_parameters(prm_text, ParameterHandler::PRM);
@@ -300,6 +312,55 @@ namespace dilatant
 
 
   template <int dim>
+  void
+  Simulator<dim>::write_solid_fraction_rows(const std::string &filename,
+                                            const double       time) const
+  {
+    // (height of the cell centre, phi) of the owned cells, gathered on rank 0.
+    std::vector<std::pair<double, double>> cells;
+    std::vector<types::global_dof_index>   index(1);
+    for (const auto &cell :
+         transport_system.get_dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(index);
+          cells.emplace_back(cell->center()[dim - 1],
+                             transport_system.solid_fraction()[index[0]]);
+        }
+    const auto gathered = Utilities::MPI::gather(comm, cells, 0);
+    if (Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    std::vector<std::pair<double, double>> all;
+    for (const auto &part : gathered)
+      all.insert(all.end(), part.begin(), part.end());
+    std::sort(all.begin(), all.end());
+    std::ofstream out(filename);
+    out << "# Solid fraction per row of cells at t = " << time
+        << " s\n# height of the cell centres (m), mean, smallest and largest "
+           "phi of the row, number of cells\n"
+        << std::setprecision(10);
+    const double tolerance = 1e-9 * geometry.tank_height;
+    for (std::size_t first = 0; first < all.size();)
+      {
+        std::size_t last = first;
+        double      sum = 0, low = all[first].second, high = low;
+        while (last < all.size() &&
+               all[last].first - all[first].first < tolerance)
+          {
+            sum += all[last].second;
+            low  = std::min(low, all[last].second);
+            high = std::max(high, all[last].second);
+            ++last;
+          }
+        out << all[first].first << ' ' << sum / (last - first) << ' ' << low
+            << ' ' << high << ' ' << last - first << '\n';
+        first = last;
+      }
+  }
+
+
+
+  template <int dim>
   Vector<float>
   Simulator<dim>::cell_contact_pressure() const
   {
@@ -370,6 +431,7 @@ namespace dilatant
     const double solid_volume = transport_system.solid_volume();
     if (step == 0)
       initial_solid_volume = solid_volume;
+    double phi_change = 0;
 
     // The pressure a user sees: zero mean when no boundary sets its level.
     TrilinosWrappers::MPI::Vector shown = flow_solution;
@@ -385,6 +447,9 @@ namespace dilatant
       fields_file = write_fields(time, shown);
     last_recorded_time = time;
     last_fields_file   = fields_file;
+
+    const std::vector<double> probe_pressures =
+      probes.pore_pressure(flow_system.get_dof_handler(), flow_fields);
 
     ReferenceErrors errors;
     if (reference_solution.enabled())
@@ -411,8 +476,8 @@ namespace dilatant
           change = std::max(change,
                             std::abs(transport_system.solid_fraction()[i] -
                                      initial_solid_fraction[i]));
-        statistics.add("Largest change of phi since t = 0",
-                       Utilities::MPI::max(change, comm));
+        phi_change = Utilities::MPI::max(change, comm);
+        statistics.add("Largest change of phi since t = 0", phi_change);
         statistics.add("Step size limited by", step > 0 ? step_limit : "-");
         statistics.add("Courant number", transport.courant_number);
         statistics.add("Cells with phi set back to its bounds",
@@ -428,6 +493,8 @@ namespace dilatant
                    static_cast<unsigned long long>(flow.factorizations));
     statistics.add("Max solid speed (m/s)", speeds.first);
     statistics.add("Max fluid speed (m/s)", speeds.second);
+    for (unsigned int i = 0; i < probe_pressures.size(); ++i)
+      statistics.add(probes.column(i), probe_pressures[i]);
     if (two_phase_flow.uses_contact_pressure())
       {
         const Vector<float> p_c = cell_contact_pressure();
@@ -472,6 +539,11 @@ namespace dilatant
           << "), phi set back in " << transport.limited_cells << " cells";
     if (two_phase_flow.transport && step > 0 && transport.limited_cells > 0)
       log << " (solid volume " << transport.limiter_volume << " m^2)";
+    if (two_phase_flow.transport && step > 0 &&
+        two_phase_flow.uses_contact_pressure())
+      log << "; phi changed by at most " << std::scientific
+          << std::setprecision(2) << phi_change << " since t = 0"
+          << std::defaultfloat;
     if (two_phase_flow.transport && step > 0)
       log << std::setprecision(6) << std::endl;
     if (reference_solution.enabled())
@@ -480,7 +552,12 @@ namespace dilatant
           << errors.fluid_velocity << ", p " << errors.pore_pressure
           << std::defaultfloat << (errors.within_tolerance ? ", within" :
                                                                ", ABOVE")
-          << " tolerance " << reference_solution.tolerance << std::endl;
+          << " tolerance " << reference_solution.tolerance;
+    if (reference_solution.enabled() &&
+        reference_solution.velocity_tolerance != reference_solution.tolerance)
+      log << " (velocities " << reference_solution.velocity_tolerance << ")";
+    if (reference_solution.enabled())
+      log << std::endl;
   }
 
 
@@ -626,6 +703,7 @@ namespace dilatant
         record_step(step, time, step_size, time_step_control.finished(time),
                     flow);
       }
+    write_solid_fraction_rows(output_directory + "/solid_fraction_rows.txt", time);
     log << "Run finished at t = " << time << " s after " << step
         << " steps; output in '" << output_directory << "'." << std::endl;
   }

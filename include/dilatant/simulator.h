@@ -8,6 +8,7 @@
 #include <dilatant/mesh/refinement.h>
 #include <dilatant/mesh/tank_geometry.h>
 #include <dilatant/output/field_output.h>
+#include <dilatant/output/probes.h>
 #include <dilatant/output/reference_solution.h>
 #include <dilatant/output/statistics.h>
 #include <dilatant/scene/boundary_conditions.h>
@@ -80,6 +81,13 @@ namespace dilatant
                const double       step_size,
                const double       previous_step_size);
 
+    /**
+     * Write phi per row of cells (same centre height): mean, smallest and
+     * largest value; for laterally uniform verification scenes.
+     */
+    void
+    write_solid_fraction_rows(const std::string &filename, const double time) const;
+
     /** p_c(phi, phi_pl) of the locally owned cells (0 elsewhere). */
     dealii::Vector<float>
     cell_contact_pressure() const;
@@ -123,6 +131,7 @@ namespace dilatant
     Rheology           rheology;
     FlowSolver         flow_solver;
     ReferenceSolution<dim> reference_solution;
+    Probes<dim>        probes;
     FieldOutput<dim>   field_output;
     Statistics         statistics;
 

@@ -57,12 +57,30 @@ namespace dilatant
                                                owned_dofs,
                                                relevant_dofs,
                                                comm);
-    DoFTools::make_sparsity_pattern(dof_handler,
-                                    coupling,
-                                    sparsity,
-                                    constraints,
-                                    false,
-                                    Utilities::MPI::this_mpi_process(comm));
+    if (contact_pressure_coupling)
+      {
+        // The reconstructed contact-pressure gradient couples the solid
+        // velocity of a cell to that of its face neighbours.
+        Table<2, DoFTools::Coupling> face_coupling(2 * dim + 1, 2 * dim + 1);
+        for (unsigned int i = 0; i < 2 * dim + 1; ++i)
+          for (unsigned int j = 0; j < 2 * dim + 1; ++j)
+            face_coupling[i][j] =
+              (i < dim && j < dim) ? DoFTools::always : DoFTools::none;
+        DoFTools::make_flux_sparsity_pattern(dof_handler,
+                                             sparsity,
+                                             constraints,
+                                             false,
+                                             coupling,
+                                             face_coupling,
+                                             Utilities::MPI::this_mpi_process(comm));
+      }
+    else
+      DoFTools::make_sparsity_pattern(dof_handler,
+                                      coupling,
+                                      sparsity,
+                                      constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(comm));
     sparsity.compress();
     matrix.reinit(sparsity);
     preconditioner_matrix.clear();
@@ -135,9 +153,14 @@ namespace dilatant
     std::vector<double>   face_phi(face_quadrature.size());
     const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
     // Per cell, for the contact pressure: the outward flux of each solid
-    // shape function (= the integral of its divergence) and the
-    // face-flux form of the grain weight.
-    std::vector<double> solid_flux(dofs_per_cell), weight_work(dofs_per_cell);
+    // shape function (= the integral of its divergence), the integral of
+    // its part without face flux, v - Pi v, and the same flux on a
+    // neighbour.
+    std::vector<double>         solid_flux(dofs_per_cell), neighbor_flux(dofs_per_cell);
+    std::vector<Tensor<1, dim>> non_flux_part(dofs_per_cell);
+    FEValues<dim> fe_neighbor_values(fe, quadrature, update_gradients | update_JxW_values);
+    FullMatrix<double>                   neighbor_matrix(dofs_per_cell, dofs_per_cell);
+    std::vector<types::global_dof_index> neighbor_dof_indices(dofs_per_cell);
 
     const FEValuesExtractors::Vector solid(0), fluid(dim);
     const FEValuesExtractors::Scalar pressure(2 * dim);
@@ -246,21 +269,31 @@ namespace dilatant
                 }
             }
 
-          // The contact pressure, cell-wise: -int p_c div v_s with p_c =
-          // p_c^start - zeta (mean div u_s), and the grain weight w through
-          // the face fluxes, sum_F int_F (v_s.n) w.(x_F - x_K) (the weight
-          // tested with the lowest-order Raviart-Thomas interpolant of v_s):
-          // then p_c jumps between cells by the weight between their
-          // centres, and a bed at rest is an exact discrete equilibrium.
+          // The contact pressure, cell-wise: grad p_c tested with v_s is
+          //   -int p_c div v_s + int g.(v_s - Pi v_s),
+          // with Pi v_s the lowest-order Raviart-Thomas interpolant of v_s
+          // (same face fluxes; int_K Pi v = sum_F flux_F (x_F - x_K)) and g
+          // the reconstructed gradient of p_c. The first part sees every
+          // jump of p_c; the second acts on the parts of v_s without face
+          // flux. Both use p_c at the end of the step, so g couples the
+          // cell to its face neighbours. For a bed at rest both are exact:
+          // p_c jumps between cell centres by the weight between them, and
+          // g is the weight.
           if (c.contact)
             {
+              Assert(contact_pressure_coupling,
+                     ExcMessage("use_contact_pressure() was not called"));
               std::fill(solid_flux.begin(), solid_flux.end(), 0.);
-              std::fill(weight_work.begin(), weight_work.end(), 0.);
+              std::fill(non_flux_part.begin(), non_flux_part.end(), Tensor<1, dim>());
+              for (unsigned int k = 0; k < n_q; ++k)
+                for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                  non_flux_part[i] +=
+                    fe_values[solid].value(i, k) * fe_values.JxW(k);
               for (const unsigned int face_no : cell->face_indices())
                 {
                   fe_face_values.reinit(cell, face_no);
-                  const double lever =
-                    c.grain_weight * (cell->face(face_no)->center() - cell->center());
+                  const Tensor<1, dim> lever =
+                    cell->face(face_no)->center() - cell->center();
                   for (unsigned int k = 0; k < face_quadrature.size(); ++k)
                     {
                       const Tensor<1, dim> &n   = fe_face_values.normal_vector(k);
@@ -270,22 +303,65 @@ namespace dilatant
                           const double flux =
                             (fe_face_values[solid].value(i, k) * n) * JxW;
                           solid_flux[i] += flux;
-                          weight_work[i] += flux * lever;
+                          non_flux_part[i] -= flux * lever;
                         }
                     }
                 }
-              const double zeta_per_volume =
-                c.contact_bulk_viscosity / cell->measure();
+
+              const double p_start = c.contact_pressure_start;
+              const double zeta_K  = c.contact_bulk_viscosity / cell->measure();
+              // g at the start of the step, and the weight of the cell's own
+              // implicit change in it.
+              Tensor<1, dim> g_start, g_own;
+              for (const unsigned int f : cell->face_indices())
+                {
+                  const auto &face = c.contact_faces[f];
+                  const double neighbor_start =
+                    face.neighbor_in_contact ? face.neighbor_pressure_start : 0.;
+                  g_start += face.gradient_weight * (neighbor_start - p_start);
+                  g_own += face.gradient_weight;
+                }
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                if (solid_flux[i] != 0)
-                  {
-                    cell_rhs(i) += c.contact_pressure_start * solid_flux[i] +
-                                   weight_work[i];
-                    if (zeta_per_volume != 0)
+                {
+                  cell_rhs(i) +=
+                    p_start * solid_flux[i] - non_flux_part[i] * g_start;
+                  const double row =
+                    zeta_K * (solid_flux[i] + non_flux_part[i] * g_own);
+                  if (row != 0)
+                    for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                      cell_matrix(i, j) += row * solid_flux[j];
+                }
+
+              // The neighbours' implicit change in g.
+              for (const unsigned int f : cell->face_indices())
+                {
+                  const auto &face = c.contact_faces[f];
+                  if (!face.neighbor_in_contact || face.neighbor_bulk_viscosity == 0 ||
+                      face.gradient_weight.norm() == 0)
+                    continue;
+                  const auto neighbor = cell->neighbor(f);
+                  fe_neighbor_values.reinit(neighbor);
+                  std::fill(neighbor_flux.begin(), neighbor_flux.end(), 0.);
+                  for (unsigned int k = 0; k < n_q; ++k)
+                    for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                      neighbor_flux[j] += fe_neighbor_values[solid].divergence(j, k) *
+                                          fe_neighbor_values.JxW(k);
+                  const double zeta_L =
+                    face.neighbor_bulk_viscosity / neighbor->measure();
+                  for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                    {
+                      const double row =
+                        -zeta_L * (non_flux_part[i] * face.gradient_weight);
                       for (unsigned int j = 0; j < dofs_per_cell; ++j)
-                        cell_matrix(i, j) +=
-                          zeta_per_volume * solid_flux[i] * solid_flux[j];
-                  }
+                        neighbor_matrix(i, j) = row * neighbor_flux[j];
+                    }
+                  cell->get_dof_indices(dof_indices);
+                  neighbor->get_dof_indices(neighbor_dof_indices);
+                  constraints.distribute_local_to_global(neighbor_matrix,
+                                                         dof_indices,
+                                                         neighbor_dof_indices,
+                                                         matrix);
+                }
             }
 
           // Boundary part of the continuity: -q (phi u_s + (1-phi) u_f).n.

@@ -50,7 +50,14 @@ namespace dilatant
                         "1e-10",
                         Patterns::Double(0.),
                         "The log states whether every scaled error is at "
-                        "most this. Units: none.");
+                        "most this (the velocity errors: at most 'Velocity "
+                        "tolerance' if that is set). Units: none.");
+      prm.declare_entry("Velocity tolerance",
+                        "0",
+                        Patterns::Double(0.),
+                        "Tolerance of the scaled velocity errors if they "
+                        "converge more slowly than the pressure's (e.g. at "
+                        "boundary layers); 0 takes 'Tolerance'. Units: none.");
     }
     prm.leave_subsection();
   }
@@ -66,6 +73,9 @@ namespace dilatant
     velocity_scale = prm.get_double("Velocity scale");
     pressure_scale = prm.get_double("Pressure scale");
     tolerance      = prm.get_double("Tolerance");
+    velocity_tolerance = prm.get_double("Velocity tolerance");
+    if (velocity_tolerance == 0)
+      velocity_tolerance = tolerance;
     require_entry(velocity_scale > 0,
                   "Reference solution/Velocity scale",
                   prm.get("Velocity scale"),
@@ -134,8 +144,8 @@ namespace dilatant
     e.solid_velocity = std::sqrt(squared[0] / area) / velocity_scale;
     e.fluid_velocity = std::sqrt(squared[1] / area) / velocity_scale;
     e.pore_pressure  = std::sqrt(squared[2] / area) / pressure_scale;
-    e.within_tolerance = e.solid_velocity <= tolerance &&
-                         e.fluid_velocity <= tolerance &&
+    e.within_tolerance = e.solid_velocity <= velocity_tolerance &&
+                         e.fluid_velocity <= velocity_tolerance &&
                          e.pore_pressure <= tolerance;
     return e;
   }

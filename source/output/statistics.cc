@@ -1,5 +1,6 @@
 #include <dilatant/output/statistics.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -34,7 +35,10 @@ namespace dilatant
   void
   Statistics::add(const std::string &column, const std::string &value)
   {
-    table.add_value(column, value);
+    // One token per value, so that the columns split at white space.
+    std::string token = value.empty() ? "-" : value;
+    std::replace(token.begin(), token.end(), ' ', '_');
+    table.add_value(column, token);
   }
 
 

@@ -296,6 +296,9 @@ namespace dilatant
         down[dim - 1] = -flow.gravity;
 
         c.advection = flow.convection;
+        c.contact   = flow.uses_contact_pressure();
+        if (c.contact)
+          contact_pressure(phi_cell, state.step_size, c);
         for (unsigned int q = 0; q < points.size(); ++q)
           {
             // The Q1 interpolant of a field in [0, phi_rcp) stays in it.
@@ -319,24 +322,6 @@ namespace dilatant
               c.solid_force[q] -= phi_q * (rho_s - rho_f) * down;
             c.fluid_force[q] = Tensor<1, dim>();
             c.mass_source[q] = 0;
-            if (q == 0 && flow.uses_contact_pressure())
-              {
-                // phi is constant in the cell (DG0); the weight moves from
-                // the volume force to the face-flux form.
-                const auto &law = *state.rheology;
-                c.contact = true;
-                c.grain_weight = c.solid_force[q];
-                c.contact_pressure_start =
-                  physics::contact_pressure(law, phi_q, state.plastic_fraction);
-                c.contact_bulk_viscosity =
-                  state.step_size * phi_q *
-                  physics::contact_pressure_derivative(law,
-                                                       phi_q,
-                                                       state.plastic_fraction);
-              }
-            if (flow.uses_contact_pressure())
-              c.solid_force[q] = Tensor<1, dim>();
-
             c.solid_mass[q] = c.fluid_mass[q] = 0;
             if (inertia)
               {
@@ -374,6 +359,76 @@ namespace dilatant
       }
 
     private:
+      /**
+       * p_c(phi^n) of the cell, its bulk viscosity dt phi dp_c/dphi, and
+       * the weights of the reconstructed gradient of p_c: per axis the mean
+       * of the differences to the face neighbours over their centre
+       * distance; towards a neighbour without contacts (p_c = 0) the
+       * difference is taken over the distance to the shared face, the
+       * surface of the packing; wall faces are left out. The cells must be
+       * rectangles (the tank meshes are).
+       */
+      void
+      contact_pressure(const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
+                       const double           step_size,
+                       FlowCoefficients<dim> &c) const
+      {
+        const auto &law = *state.rheology;
+        const double phi_pl = state.plastic_fraction;
+        std::vector<types::global_dof_index> index(1);
+        const auto value = [&](const auto &some_cell) {
+          some_cell->get_dof_indices(index);
+          return std::max(double((*state.solid_fraction)[index[0]]), 0.);
+        };
+        const auto bulk_viscosity = [&](const double phi) {
+          return step_size * phi *
+                 physics::contact_pressure_derivative(law, phi, phi_pl);
+        };
+        const double phi = value(phi_cell);
+        c.contact_pressure_start = physics::contact_pressure(law, phi, phi_pl);
+        c.contact_bulk_viscosity = bulk_viscosity(phi);
+
+        const unsigned int n_faces = phi_cell->n_faces();
+        c.contact_faces.assign(n_faces, typename FlowCoefficients<dim>::ContactFace());
+        if (phi <= phi_pl)
+          return;
+        std::vector<unsigned int>   axis_of_face(n_faces, 0);
+        std::vector<double>         length(n_faces, 0.);
+        std::array<unsigned int, 3> count = {{0, 0, 0}};
+        for (const unsigned int f : phi_cell->face_indices())
+          if (!phi_cell->at_boundary(f))
+            {
+              const auto neighbor = phi_cell->neighbor(f);
+              AssertThrow(!neighbor->has_children(),
+                          ExcMessage("The contact pressure needs a mesh "
+                                     "without hanging nodes."));
+              auto        &face  = c.contact_faces[f];
+              const double phi_n = value(neighbor);
+              face.neighbor_in_contact = phi_n > phi_pl;
+              const Tensor<1, dim> towards =
+                face.neighbor_in_contact ?
+                  neighbor->center() - phi_cell->center() :
+                  phi_cell->face(f)->center() - phi_cell->center();
+              if (face.neighbor_in_contact)
+                {
+                  face.neighbor_pressure_start =
+                    physics::contact_pressure(law, phi_n, phi_pl);
+                  face.neighbor_bulk_viscosity = bulk_viscosity(phi_n);
+                }
+              unsigned int axis = 0;
+              for (unsigned int d = 1; d < dim; ++d)
+                if (std::abs(towards[d]) > std::abs(towards[axis]))
+                  axis = d;
+              axis_of_face[f] = axis;
+              length[f]       = towards[axis];
+              ++count[axis];
+            }
+        for (const unsigned int f : phi_cell->face_indices())
+          if (length[f] != 0)
+            c.contact_faces[f].gradient_weight[axis_of_face[f]] =
+              1. / (length[f] * count[axis_of_face[f]]);
+      }
+
       const TwoPhaseFlow<dim>                  &flow;
       const typename TwoPhaseFlow<dim>::State state;
       const Quadrature<dim>                     quadrature;

@@ -70,20 +70,30 @@ namespace dilatant
 
     /**
      * The contact pressure of the grains, one value per cell (phi is
-     * constant in a cell), and the weight it carries. With contact = true
-     * the solid momentum gets grad p_c, with p_c at the end of the step
-     * linearised implicitly,
+     * constant in a cell). With contact = true the solid momentum gets
+     * grad p_c with p_c at the end of the step linearised implicitly,
      *   p_c = contact_pressure_start - contact_bulk_viscosity * mean div u_s,
-     * i.e. p_c(phi^n) - dt phi dp_c/dphi div u_s (Pa, Pa s), and the grain
-     * weight (N m^-3, then not part of solid_force) acts through the face
-     * fluxes of the solid velocity (see doc/model.md, "Contact pressure").
-     * Both act on the cell-mean divergence and the face fluxes only, so a
-     * cell-wise p_c balances a cell-wise weight exactly.
+     * i.e. p_c(phi^n) - dt phi dp_c/dphi div u_s (Pa, Pa s). Its gradient
+     * acts on the face fluxes of the solid velocity through the jumps of p_c
+     * between cells, and on the rest of the solid velocity (cell-interior
+     * and tangential parts) through a gradient g reconstructed from the
+     * face neighbours, also implicit:
+     *   g = sum_faces gradient_weight_f (p_c,neighbour - p_c),
+     * where the neighbour's p_c enters if its grains touch, and 0 (the
+     * surface of the packing) if not; wall faces have weight 0. See
+     * doc/model.md, "Contact pressure".
      */
-    bool                   contact                = false;
-    double                 contact_pressure_start = 0;
-    double                 contact_bulk_viscosity = 0;
-    dealii::Tensor<1, dim> grain_weight;
+    struct ContactFace
+    {
+      dealii::Tensor<1, dim> gradient_weight; // 1/m
+      bool                   neighbor_in_contact    = false;
+      double                 neighbor_pressure_start = 0;
+      double                 neighbor_bulk_viscosity = 0;
+    };
+    bool                     contact                = false;
+    double                   contact_pressure_start = 0;
+    double                   contact_bulk_viscosity = 0;
+    std::vector<ContactFace> contact_faces;
   };
 
   /** Fills FlowCoefficients on a cell, and phi on its boundary faces. */

@@ -49,6 +49,17 @@ namespace dilatant
                           &triangulation);
 
     /**
+     * Whether coefficient models may switch the contact pressure on (its
+     * reconstructed gradient couples face neighbours, which the sparsity
+     * pattern must allow); call before setup_dofs().
+     */
+    void
+    use_contact_pressure(const bool contact_pressure)
+    {
+      contact_pressure_coupling = contact_pressure;
+    }
+
+    /**
      * Distribute and renumber the DoFs, build hanging-node and boundary
      * constraints and, if @p fix_pressure_constant, pin one pressure DoF
      * (when no boundary sets the pressure level).
@@ -159,6 +170,7 @@ namespace dilatant
                       const double                           mean) const;
 
   private:
+    bool                                         contact_pressure_coupling = false;
     dealii::FESystem<dim>                        fe;
     dealii::DoFHandler<dim>                      dof_handler;
     std::vector<dealii::types::global_dof_index> n_dofs_per_block;

@@ -53,7 +53,8 @@ namespace dilatant
            const dealii::TrilinosWrappers::MPI::Vector &solution,
            const double                               time) const;
 
-    double tolerance = 1e-10;
+    double tolerance          = 1e-10;
+    double velocity_tolerance = 1e-10;
 
   private:
     bool   active         = false;

@@ -24,6 +24,7 @@ namespace dilatant
     add(const std::string &column, const unsigned long long value);
     void
     add(const std::string &column, const double value, const bool scientific = true);
+    /** A text value; blanks become '_' so that each value is one word. */
     void
     add(const std::string &column, const std::string &value);
 
