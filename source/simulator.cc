@@ -1,3 +1,4 @@
+#include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/flow_solver.h>
 #include <dilatant/output/output_directory.h>
 #include <dilatant/simulator.h>
@@ -71,7 +72,8 @@ namespace dilatant
                           rheology.law,
                           (two_phase_flow.solid_density -
                            two_phase_flow.fluid_density) *
-                            two_phase_flow.gravity);
+                            two_phase_flow.gravity *
+                              std::cos(two_phase_flow.slope_angle));
     flow_solver.parse_parameters(prm);
     flow_system.use_contact_pressure(two_phase_flow.uses_contact_pressure());
     reference_solution.parse_parameters(prm);
@@ -108,6 +110,7 @@ namespace dilatant
   Simulator<dim>::setup_mesh_and_fields()
   {
     geometry.create_coarse_mesh(triangulation);
+    boundary_conditions.make_periodic(triangulation);
     triangulation.refine_global(mesh_refinement.initial_global_refinement);
 
     flow_system.setup_dofs(
@@ -316,44 +319,63 @@ namespace dilatant
   Simulator<dim>::write_solid_fraction_rows(const std::string &filename,
                                             const double       time) const
   {
-    // (height of the cell centre, phi) of the owned cells, gathered on rank 0.
-    std::vector<std::pair<double, double>> cells;
-    std::vector<types::global_dof_index>   index(1);
+    // (height of the cell centre, phi, u_s, u_f there) of the owned cells,
+    // gathered on rank 0.
+    TrilinosWrappers::MPI::Vector flow = flow_system.make_ghosted_vector();
+    flow = flow_solution;
+    const Quadrature<dim> centre(Point<dim>::unit_vector(0) * 0.5 +
+                                 (dim > 1 ? Point<dim>::unit_vector(1) * 0.5 :
+                                            Point<dim>()));
+    FEValues<dim> flow_values(flow_system.get_fe(), centre, update_values);
+    std::vector<Vector<double>> value(1, Vector<double>(2 * dim + 1));
+    std::vector<std::vector<double>>     cells;
+    std::vector<types::global_dof_index> index(1);
     for (const auto &cell :
          transport_system.get_dof_handler().active_cell_iterators())
       if (cell->is_locally_owned())
         {
           cell->get_dof_indices(index);
-          cells.emplace_back(cell->center()[dim - 1],
-                             transport_system.solid_fraction()[index[0]]);
+          flow_values.reinit(dof_cell<dim>(cell, flow_system.get_dof_handler()));
+          flow_values.get_function_values(flow, value);
+          std::vector<double> row = {cell->center()[dim - 1],
+                                     transport_system.solid_fraction()[index[0]]};
+          for (unsigned int c = 0; c < 2 * dim; ++c)
+            row.push_back(value[0][c]);
+          cells.push_back(row);
         }
     const auto gathered = Utilities::MPI::gather(comm, cells, 0);
     if (Utilities::MPI::this_mpi_process(comm) != 0)
       return;
-    std::vector<std::pair<double, double>> all;
+    std::vector<std::vector<double>> all;
     for (const auto &part : gathered)
       all.insert(all.end(), part.begin(), part.end());
     std::sort(all.begin(), all.end());
     std::ofstream out(filename);
-    out << "# Solid fraction per row of cells at t = " << time
+    out << "# Solid fraction and velocities per row of cells at t = " << time
         << " s\n# height of the cell centres (m), mean, smallest and largest "
-           "phi of the row, number of cells\n"
+           "phi of the row, number of cells, mean u_s and u_f at the cell "
+           "centres (x, y components, m/s)\n"
         << std::setprecision(10);
     const double tolerance = 1e-9 * geometry.tank_height;
     for (std::size_t first = 0; first < all.size();)
       {
-        std::size_t last = first;
-        double      sum = 0, low = all[first].second, high = low;
-        while (last < all.size() &&
-               all[last].first - all[first].first < tolerance)
+        std::size_t         last = first;
+        double              sum = 0, low = all[first][1], high = low;
+        std::vector<double> velocity(2 * dim, 0.);
+        while (last < all.size() && all[last][0] - all[first][0] < tolerance)
           {
-            sum += all[last].second;
-            low  = std::min(low, all[last].second);
-            high = std::max(high, all[last].second);
+            sum += all[last][1];
+            low  = std::min(low, all[last][1]);
+            high = std::max(high, all[last][1]);
+            for (unsigned int c = 0; c < 2 * dim; ++c)
+              velocity[c] += all[last][2 + c];
             ++last;
           }
-        out << all[first].first << ' ' << sum / (last - first) << ' ' << low
-            << ' ' << high << ' ' << last - first << '\n';
+        out << all[first][0] << ' ' << sum / (last - first) << ' ' << low
+            << ' ' << high << ' ' << last - first;
+        for (const double v : velocity)
+          out << ' ' << v / (last - first);
+        out << '\n';
         first = last;
       }
   }
@@ -485,7 +507,7 @@ namespace dilatant
         statistics.add("Solid volume added by setting back (m^2)",
                        transport.limiter_volume);
       }
-    statistics.add("Picard iterations",
+    statistics.add("Nonlinear iterations",
                    static_cast<unsigned long long>(flow.nonlinear_iterations));
     statistics.add("Linear solver iterations",
                    static_cast<unsigned long long>(flow.linear_iterations));
@@ -523,7 +545,10 @@ namespace dilatant
     log << std::endl;
     if (flow.solved)
       {
-        log << "      flow: " << flow.nonlinear_iterations << " Picard, "
+        log << "      flow: " << flow.nonlinear_iterations
+            << (two_phase_flow.frictional_viscosity && two_phase_flow.newton ?
+                  " Newton, " :
+                  " Picard, ")
             << flow.solver;
         if (flow.solver != "MUMPS")
           log << " " << flow.linear_iterations << " iterations";

@@ -83,7 +83,8 @@ namespace dilatant
 
     /**
      * Write phi per row of cells (same centre height): mean, smallest and
-     * largest value; for laterally uniform verification scenes.
+     * largest value, and the row means of u_s and u_f at the cell centres;
+     * for laterally uniform verification scenes.
      */
     void
     write_solid_fraction_rows(const std::string &filename, const double time) const;

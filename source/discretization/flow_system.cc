@@ -178,6 +178,7 @@ namespace dilatant
     std::vector<double>                  div_s(dofs_per_cell), div_f(dofs_per_cell);
     std::vector<double>                  q(dofs_per_cell);
     std::vector<Tensor<1, dim>>          grad_q(dofs_per_cell);
+    std::vector<double>                  newton_projection(dofs_per_cell);
     std::vector<Tensor<2, dim>>          grad_v_s(dofs_per_cell),
       grad_v_f(dofs_per_cell);
 
@@ -218,6 +219,26 @@ namespace dilatant
               const double          m_f      = c.fluid_mass[k];
               const double          JxW      = fe_values.JxW(k);
 
+              // Newton term of a strain-rate dependent solid viscosity:
+              // a_i = S^k : S(v_i) = e^k : e(v_i) - tr e^k div v_i / 3.
+              double tangent = 0;
+              if (c.viscosity_tangent)
+                {
+                  const SymmetricTensor<2, dim> &e_k = c.solid_strain_rate[k];
+                  const double tr_k = trace(e_k);
+                  const double norm = e_k * e_k - tr_k * tr_k / 3;
+                  if (norm > 0 && c.solid_viscosity_slope[k] != 0)
+                    {
+                      tangent = 2 * c.solid_viscosity_slope[k] / norm;
+                      for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                        {
+                          newton_projection[i] = e_k * e_s[i] - tr_k * div_s[i] / 3;
+                          cell_rhs(i) += 2 * c.solid_viscosity_slope[k] *
+                                         newton_projection[i] * JxW;
+                        }
+                    }
+                }
+
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 {
                   for (unsigned int j = 0; j < dofs_per_cell; ++j)
@@ -244,9 +265,13 @@ namespace dilatant
                           (grad_v_s[j] * c.solid_advection[k]) * v_s[i] +
                             (grad_v_f[j] * c.fluid_advection[k]) * v_f[i] :
                           0.;
+                      const double newton =
+                        tangent != 0 ?
+                          tangent * newton_projection[j] * newton_projection[i] :
+                          0.;
                       cell_matrix(i, j) +=
                         (viscous + inertia + drag + pressure_gradient +
-                         continuity + convection) *
+                         continuity + convection + newton) *
                         JxW;
                       if (block_preconditioner)
                         {
@@ -367,8 +392,10 @@ namespace dilatant
           // Boundary part of the continuity: -q (phi u_s + (1-phi) u_f).n.
           // It vanishes on walls (u.n = 0) and where p is set (q = 0 there),
           // and carries the flux through prescribed-velocity boundaries.
+          // (Periodic faces are interior faces: no boundary term.)
           for (const unsigned int face_no : cell->face_indices())
-            if (cell->face(face_no)->at_boundary())
+            if (cell->face(face_no)->at_boundary() &&
+                !cell->has_periodic_neighbor(face_no))
               {
                 fe_face_values.reinit(cell, face_no);
                 model.boundary_solid_fraction(

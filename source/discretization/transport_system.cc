@@ -154,14 +154,19 @@ namespace dilatant
                 outflow += flux;
                 change += flux * own;
               }
-            else if (!cell->at_boundary(face_no))
+            else if (!cell->at_boundary(face_no) ||
+                     cell->has_periodic_neighbor(face_no))
               {
-                // Inflow from the neighbour; through the domain boundary
-                // clear fluid (phi = 0) enters.
-                AssertThrow(!cell->neighbor(face_no)->has_children(),
+                // Inflow from the neighbour (across a periodic boundary
+                // too); through the domain boundary clear fluid (phi = 0)
+                // enters.
+                const auto neighbor = cell->at_boundary(face_no) ?
+                                        cell->periodic_neighbor(face_no) :
+                                        cell->neighbor(face_no);
+                AssertThrow(!neighbor->has_children(),
                             ExcMessage("Transport on adaptive meshes is not "
                                        "implemented yet."));
-                cell->neighbor(face_no)->get_dof_indices(neighbor_index);
+                neighbor->get_dof_indices(neighbor_index);
                 change += flux * phi[neighbor_index[0]];
               }
           }

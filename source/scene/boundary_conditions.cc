@@ -3,7 +3,9 @@
 #include <dilatant/mesh/tank_geometry.h>
 #include <dilatant/scene/boundary_conditions.h>
 
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/component_mask.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 namespace dilatant
@@ -44,6 +46,14 @@ namespace dilatant
   BoundaryConditions<dim>::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Boundary conditions");
+    prm.declare_entry("Periodic in x",
+                      "false",
+                      Patterns::Bool(),
+                      "Whether the left and right boundaries are one: "
+                      "everything leaving through the right enters through "
+                      "the left (an infinite layer, e.g. down a slope). Then "
+                      "the conditions of 'left' and 'right' are not used, "
+                      "and the tank must have no outlet on them.");
     for (const auto &[name, id] : boundary_names())
       {
         (void)id;
@@ -100,6 +110,12 @@ namespace dilatant
   {
     boundaries.clear();
     prm.enter_subsection("Boundary conditions");
+    periodic = prm.get_bool("Periodic in x");
+    require_entry(!periodic || (outlet_wall != "left" && outlet_wall != "right"),
+                  "Boundary conditions/Periodic in x",
+                  prm.get("Periodic in x"),
+                  "a periodic tank cannot have its outlet on the left or "
+                  "right wall (Geometry/Outlet)");
     for (const auto &[name, id] : boundary_names())
       {
         prm.enter_subsection(name);
@@ -146,7 +162,8 @@ namespace dilatant
   BoundaryConditions<dim>::pressure_is_prescribed() const
   {
     for (const auto &[name, data] : boundaries)
-      if (is_open(data.velocity[0]) || is_open(data.velocity[1]))
+      if (!(periodic && (name == "left" || name == "right")) &&
+          (is_open(data.velocity[0]) || is_open(data.velocity[1])))
         return true;
     return false;
   }
@@ -161,6 +178,12 @@ namespace dilatant
     const double               time) const
   {
     const unsigned int n_components = 2 * dim + 1;
+    if (periodic)
+      DoFTools::make_periodicity_constraints(dof_handler,
+                                             boundary_id("left"),
+                                             boundary_id("right"),
+                                             0,
+                                             constraints);
     // interpolate_boundary_values() leaves DoFs that are already constrained
     // alone, so the order of the passes sets the precedence at corners:
     // full velocity (no-slip, prescribed), then pressure, then single
@@ -168,6 +191,8 @@ namespace dilatant
     for (const unsigned int pass : {0u, 1u, 2u})
       for (const auto &[name, data] : boundaries)
         {
+          if (periodic && (name == "left" || name == "right"))
+            continue;
           data.values->set_time(time);
           std::vector<bool> mask(n_components, false);
           for (unsigned int phase = 0; phase < 2; ++phase)
@@ -225,6 +250,21 @@ namespace dilatant
               constraints,
               ComponentMask(mask));
         }
+  }
+
+  template <int dim>
+  void
+  BoundaryConditions<dim>::make_periodic(
+    parallel::distributed::Triangulation<dim> &triangulation) const
+  {
+    if (!periodic)
+      return;
+    std::vector<GridTools::PeriodicFacePair<
+      typename parallel::distributed::Triangulation<dim>::cell_iterator>>
+      pairs;
+    GridTools::collect_periodic_faces(
+      triangulation, boundary_id("left"), boundary_id("right"), 0, pairs);
+    triangulation.add_periodicity(pairs);
   }
 
   template class BoundaryConditions<2>;

@@ -38,8 +38,14 @@ namespace dilatant
       prm.declare_entry("Gravitational acceleration",
                         "9.81",
                         Patterns::Double(0.),
-                        "Magnitude of gravity, which points in -y. Units: "
-                        "m/s^2.");
+                        "Magnitude of gravity, which points in -y unless "
+                        "'Slope angle' tilts it. Units: m/s^2.");
+      prm.declare_entry("Slope angle",
+                        "0",
+                        Patterns::Double(0., 89.),
+                        "Inclination theta of the bed: x runs down the "
+                        "slope, y normal to it, and gravity is g (sin theta, "
+                        "-cos theta). Units: degrees.");
     }
     prm.leave_subsection();
 
@@ -68,6 +74,30 @@ namespace dilatant
                         "Dynamic viscosity eta_s of the solid phase stress "
                         "2 eta_s S(u_s), as a function of x, y (m) and t (s) "
                         "(the granular rheology replaces it). Units: Pa s.");
+      prm.declare_entry("Solid viscosity model",
+                        "given function",
+                        Patterns::Selection("given function|granular rheology"),
+                        "'given function': eta_s is 'Solid viscosity'. "
+                        "'granular rheology': the frictional viscosity of "
+                        "mu(I_v), eta_s = rho_s nu_s with nu_s = mu(I_v) p_s / "
+                        "(rho_s sqrt(|S|^2 + lambda_r^2)) (capped), I_v = "
+                        "rho_f nu_f |S| / p_s, |S| = sqrt(2 S:S) of the solid "
+                        "velocity of the last Picard iterate and p_s the "
+                        "contact pressure at the end of the step (needs "
+                        "'Solid pressure = contact pressure'); see "
+                        "'Granular rheology'.");
+      prm.declare_entry("Nonlinear scheme",
+                        "Newton",
+                        Patterns::Selection("Picard|Newton"),
+                        "How the frictional viscosity of 'Solid viscosity "
+                        "model = granular rheology' is linearised in the "
+                        "nonlinear iterations of a step: 'Picard' freezes "
+                        "it at the last iterate (from rest |S| grows only "
+                        "by tan(theta)/mu_s per iteration, so it can take "
+                        "hundreds of iterations); 'Newton' adds its "
+                        "derivative with respect to |S| (drag, convection "
+                        "and the contact pressure in the viscosity stay "
+                        "Picard). The convergence test is the same.");
       prm.declare_entry("Inertia",
                         "off",
                         Patterns::Selection("off|BDF1|BDF2"),
@@ -94,8 +124,9 @@ namespace dilatant
                         "weight is carried by drag and viscous stress only. "
                         "'lithostatic': a stand-in for tests of the flow "
                         "alone, the solid pressure of a laterally uniform "
-                        "settled bed, whose gradient -phi (rho_s - rho_f) g "
-                        "e_y balances the weight at every point.");
+                        "settled bed, whose gradient balances the weight "
+                        "normal to the bed, phi (rho_s - rho_f) g cos(theta), "
+                        "at every point.");
       prm.declare_entry("Transport solid fraction",
                         "true",
                         Patterns::Bool(),
@@ -164,6 +195,7 @@ namespace dilatant
     fluid_kinematic_viscosity = prm.get_double("Fluid kinematic viscosity");
     drag.grain_diameter       = prm.get_double("Grain diameter");
     gravity                   = prm.get_double("Gravitational acceleration");
+    slope_angle = prm.get_double("Slope angle") * numbers::PI / 180;
     require_entry(drag.grain_diameter > 0,
                   "Materials/Grain diameter",
                   prm.get("Grain diameter"),
@@ -191,6 +223,14 @@ namespace dilatant
                     "convection needs inertia: set 'Inertia' to BDF1 or BDF2 "
                     "or 'Convection' to false");
       solid_pressure           = prm.get("Solid pressure");
+      frictional_viscosity =
+        prm.get("Solid viscosity model") == "granular rheology";
+      newton = prm.get("Nonlinear scheme") == "Newton";
+      require_entry(!frictional_viscosity || uses_contact_pressure(),
+                    "Two-phase flow/Solid viscosity model",
+                    prm.get("Solid viscosity model"),
+                    "the frictional viscosity needs the solid pressure: set "
+                    "'Solid pressure' to 'contact pressure'");
       transport                = prm.get_bool("Transport solid fraction");
       max_nonlinear_iterations = prm.get_integer("Maximum nonlinear iterations");
       nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
@@ -230,10 +270,22 @@ namespace dilatant
 
 
   template <int dim>
+  Tensor<1, dim>
+  TwoPhaseFlow<dim>::gravity_vector() const
+  {
+    Tensor<1, dim> g;
+    g[0]       = gravity * std::sin(slope_angle);
+    g[dim - 1] = -gravity * std::cos(slope_angle);
+    return g;
+  }
+
+
+
+  template <int dim>
   bool
   TwoPhaseFlow<dim>::is_nonlinear() const
   {
-    return drag.beta > 0 || convection;
+    return drag.beta > 0 || convection || frictional_viscosity;
   }
 
 
@@ -254,6 +306,10 @@ namespace dilatant
                           QGauss<dim - 1>(3),
                           update_values)
         , flow_values(state.flow_dofs->get_fe(), quadrature, update_values)
+        , flow_values_gradients(state.flow_dofs->get_fe(),
+                                quadrature,
+                                update_gradients | update_JxW_values)
+        , strain_rate(quadrature.size())
         , phi(quadrature.size())
         , u_s(quadrature.size())
         , u_f(quadrature.size())
@@ -292,22 +348,81 @@ namespace dilatant
         const double rho_s = flow.solid_density, rho_f = flow.fluid_density;
         const double nu_f  = flow.fluid_kinematic_viscosity;
         const auto  &a     = state.bdf;
-        Tensor<1, dim> down;
-        down[dim - 1] = -flow.gravity;
+        const Tensor<1, dim> down = flow.gravity_vector();
 
         c.advection = flow.convection;
+        c.viscosity_tangent = flow.frictional_viscosity && flow.newton;
         c.contact   = flow.uses_contact_pressure();
         if (c.contact)
           contact_pressure(phi_cell, state.step_size, c);
+        // The frictional viscosity: |S| of the iterate, p_s = p_c at the end
+        // of the step as the iterate compacts the cell.
+        double solid_pressure = 0;
+        if (flow.frictional_viscosity)
+          {
+            flow_values_gradients.reinit(flow_cell);
+            flow_values_gradients[solid].get_function_symmetric_gradients(
+              *state.iterate, strain_rate);
+            double mean_divergence = 0, volume = 0;
+            for (unsigned int q = 0; q < points.size(); ++q)
+              {
+                mean_divergence +=
+                  trace(strain_rate[q]) * flow_values_gradients.JxW(q);
+                volume += flow_values_gradients.JxW(q);
+              }
+            solid_pressure =
+              std::max(c.contact_pressure_start -
+                         c.contact_bulk_viscosity * mean_divergence / volume,
+                       0.);
+          }
         for (unsigned int q = 0; q < points.size(); ++q)
           {
             // The Q1 interpolant of a field in [0, phi_rcp) stays in it.
             const double phi_q = std::max(phi[q], 0.);
             c.solid_fraction[q]          = phi_q;
 
-            c.solid_viscosity[q] =
-              flow.solid_viscosity->value(points[q]) +
-              flow.clear_fluid.background_solid_viscosity;
+            if (flow.frictional_viscosity)
+              {
+                const auto &law = *state.rheology;
+                const SymmetricTensor<2, dim> deviator =
+                  strain_rate[q] -
+                  (trace(strain_rate[q]) / 3) * unit_symmetric_tensor<dim>();
+                // |S| = sqrt(2 S:S) with the out-of-plane part -tr/3 of S.
+                const double tr3 = trace(strain_rate[q]) / 3;
+                const double shear_rate =
+                  std::sqrt(2 * (deviator * deviator + (dim == 2 ? tr3 * tr3 : 0.)));
+                const double friction = physics::friction_coefficient(
+                  law,
+                  physics::viscous_number(law, rho_f * nu_f, shear_rate,
+                                          solid_pressure));
+                const double nu = physics::solid_kinematic_viscosity(
+                  law, friction, solid_pressure, shear_rate, rho_s);
+                c.solid_viscosity[q] =
+                  rho_s * nu + flow.clear_fluid.background_solid_viscosity;
+                if (flow.newton)
+                  {
+                    // r = d ln eta / d ln |S| = I mu'(I) / mu - |S|^2 /
+                    // (|S|^2 + lambda^2), 0 where nu is capped.
+                    const double I = physics::viscous_number(
+                      law, rho_f * nu_f, shear_rate, solid_pressure);
+                    const double lambda = law.shear_rate_regularization;
+                    const double slope =
+                      law.friction_increment * law.reference_viscous_number /
+                      std::pow(law.reference_viscous_number + I, 2);
+                    const double r =
+                      nu < law.max_solid_viscosity && friction > 0 ?
+                        I * slope / friction -
+                          shear_rate * shear_rate /
+                            (shear_rate * shear_rate + lambda * lambda) :
+                        0.;
+                    c.solid_viscosity_slope[q] = rho_s * nu * r;
+                    c.solid_strain_rate[q]     = strain_rate[q];
+                  }
+              }
+            else
+              c.solid_viscosity[q] =
+                flow.solid_viscosity->value(points[q]) +
+                flow.clear_fluid.background_solid_viscosity;
             c.fluid_viscosity[q] = rho_f * nu_f * (1 - phi_q);
 
             const double relative_speed = (u_f[q] - u_s[q]).norm();
@@ -319,7 +434,7 @@ namespace dilatant
             // Buoyant weight of the grains (p is the excess pore pressure).
             c.solid_force[q] = phi_q * (rho_s - rho_f) * down;
             if (flow.solid_pressure == "lithostatic")
-              c.solid_force[q] -= phi_q * (rho_s - rho_f) * down;
+              c.solid_force[q][dim - 1] -= phi_q * (rho_s - rho_f) * down[dim - 1];
             c.fluid_force[q] = Tensor<1, dim>();
             c.mass_source[q] = 0;
             c.solid_mass[q] = c.fluid_mass[q] = 0;
@@ -435,6 +550,8 @@ namespace dilatant
       mutable FEValues<dim>                     phi_values;
       mutable FEFaceValues<dim>                 phi_face_values;
       mutable FEValues<dim>                     flow_values;
+      mutable FEValues<dim>                     flow_values_gradients;
+      mutable std::vector<SymmetricTensor<2, dim>> strain_rate;
       mutable std::vector<double>               phi;
       mutable std::vector<Tensor<1, dim>>       u_s, u_f, u_s_old, u_f_old,
         u_s_older, u_f_older;

@@ -2,6 +2,7 @@
 #define dilatant_discretization_flow_coefficients_h
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/grid/tria.h>
 
@@ -41,6 +42,8 @@ namespace dilatant
       mass_source.resize(n_points);
       solid_advection.resize(n_points);
       fluid_advection.resize(n_points);
+      solid_viscosity_slope.resize(n_points);
+      solid_strain_rate.resize(n_points);
     }
 
     /** phi (volume fraction; it may jump between cells). */
@@ -67,6 +70,21 @@ namespace dilatant
     bool                                advection = false;
     std::vector<dealii::Tensor<1, dim>> solid_advection;
     std::vector<dealii::Tensor<1, dim>> fluid_advection;
+
+    /**
+     * Newton linearisation of a strain-rate dependent solid viscosity
+     * eta_s(|S|) at the iterate u^k: with viscosity_tangent, the system
+     * gets the derivative term
+     *   int 2 eta_s r (S^k : S(u)) (S^k : S(v)) / (S^k : S^k)
+     * on the left and int 2 eta_s r (S^k : S(v)) on the right, r = d ln
+     * eta_s / d ln |S| at S^k = S(u^k), so that the solve is one Newton step
+     * for the viscous stress (the residual A(u^k) u^k - b is unchanged).
+     * solid_viscosity_slope holds eta_s r (Pa s), solid_strain_rate the
+     * symmetric gradient e(u^k) (1/s).
+     */
+    bool                                         viscosity_tangent = false;
+    std::vector<double>                          solid_viscosity_slope;
+    std::vector<dealii::SymmetricTensor<2, dim>> solid_strain_rate;
 
     /**
      * The contact pressure of the grains, one value per cell (phi is

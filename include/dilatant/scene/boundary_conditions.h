@@ -2,6 +2,7 @@
 #define dilatant_scene_boundary_conditions_h
 
 #include <deal.II/base/function_parser.h>
+#include <deal.II/distributed/tria.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -66,6 +67,20 @@ namespace dilatant
                           dealii::AffineConstraints<double> &constraints,
                           const double                       time) const;
 
+    /** Whether left and right are one periodic boundary. */
+    bool
+    is_periodic() const
+    {
+      return periodic;
+    }
+
+    /**
+     * Make the coarse mesh periodic in x if the scene asks for it; call
+     * before refining it.
+     */
+    void
+    make_periodic(dealii::parallel::distributed::Triangulation<dim> &triangulation) const;
+
     /** Whether some boundary prescribes the pore pressure level. */
     bool
     pressure_is_prescribed() const;
@@ -84,6 +99,7 @@ namespace dilatant
       std::unique_ptr<dealii::FunctionParser<dim>> values;
     };
     std::map<std::string, BoundaryData> boundaries;
+    bool                                periodic = false;
   };
 } // namespace dilatant
 

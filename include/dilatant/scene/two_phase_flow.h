@@ -83,6 +83,12 @@ namespace dilatant
     double fluid_density           = 1010;
     double fluid_kinematic_viscosity = 1.2e-5;
     double gravity                 = 9.81;
+    /** Inclination of the bed (radians): x down the slope. */
+    double slope_angle = 0;
+
+    /** g (sin theta, -cos theta) (m/s^2). */
+    dealii::Tensor<1, dim>
+    gravity_vector() const;
 
     physics::EngelundDrag             drag;
     physics::ClearFluidRegularization clear_fluid;
@@ -100,8 +106,12 @@ namespace dilatant
       return solid_pressure == "contact pressure";
     }
 
-    /** Solid viscosity eta_s(x, y, t) (Pa s). */
+    /** Solid viscosity eta_s(x, y, t) (Pa s), unless frictional. */
     std::shared_ptr<dealii::FunctionParser<dim>> solid_viscosity;
+    /** Whether eta_s is the frictional rho_s nu_s(mu(I_v), p_s, |S|). */
+    bool frictional_viscosity = false;
+    /** Newton (not Picard) linearisation of the frictional viscosity. */
+    bool newton = true;
 
     unsigned int max_nonlinear_iterations = 20;
     double       nonlinear_tolerance      = 1e-8;
