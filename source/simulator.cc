@@ -10,6 +10,7 @@
 #include <dilatant/input_error.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <cmath>
 #include <iomanip>
@@ -44,6 +45,7 @@ namespace dilatant
     FlowSolver::declare_parameters(prm);
     ReferenceSolution<dim>::declare_parameters(prm);
     Probes<dim>::declare_parameters(prm);
+    GranularState<dim>::declare_parameters(prm);
   }
 
 
@@ -78,6 +80,15 @@ namespace dilatant
     flow_system.use_contact_pressure(two_phase_flow.uses_contact_pressure());
     reference_solution.parse_parameters(prm);
     probes.parse_parameters(prm);
+    granular.parse_parameters(prm);
+    require_entry(!(granular.dilatancy || granular.shear_induced_pressure) ||
+                    (two_phase_flow.uses_contact_pressure() &&
+                     two_phase_flow.transport),
+                  "Two-phase flow/Dilatancy",
+                  granular.dilatancy ? "true" : "false",
+                  "dilatancy and the shear-induced pressure need 'Solid "
+                  "pressure = contact pressure' and 'Transport solid "
+                  "fraction = true'");
     for (const auto &p : probes.points())
       require_entry(p[0] >= 0 && p[0] <= geometry.tank_length && p[1] >= 0 &&
                       p[1] <= geometry.tank_height,
@@ -126,6 +137,7 @@ namespace dilatant
     transport_system.interpolate_solid_fraction(
       typename InitialState<dim>::SolidFraction(initial_state, geometry));
     initial_solid_fraction = transport_system.solid_fraction();
+    granular.initialize(transport_system, initial_state.initial_plastic_fraction);
   }
 
 
@@ -210,6 +222,7 @@ namespace dilatant
     state.bdf = two_phase_flow.bdf_weights(step_size, previous_step_size, step);
     state.rheology         = &rheology.law;
     state.plastic_fraction = initial_state.initial_plastic_fraction;
+    state.granular         = &granular;
 
     const bool block_preconditioner = flow_solver.needs_block_preconditioner();
     const std::vector<std::vector<bool>> constant_modes =
@@ -396,7 +409,7 @@ namespace dilatant
           p_c[cell->active_cell_index()] = physics::contact_pressure(
             rheology.law,
             transport_system.solid_fraction()[index[0]],
-            initial_state.initial_plastic_fraction);
+            granular.plastic_fraction(index[0]));
         }
     return p_c;
   }
@@ -413,6 +426,14 @@ namespace dilatant
     data_out.add_data_vector(transport_system.get_dof_handler(),
                              transport_system.solid_fraction(),
                              "solid_fraction");
+    if (granular.dilatancy)
+      data_out.add_data_vector(transport_system.get_dof_handler(),
+                               granular.phi_pl,
+                               "plastic_solid_fraction");
+    if (granular.shear_induced_pressure)
+      data_out.add_data_vector(transport_system.get_dof_handler(),
+                               granular.p_ss,
+                               "shear_induced_pressure");
     std::vector<std::string> names(dim, "solid_velocity");
     names.insert(names.end(), dim, "fluid_velocity");
     names.push_back("pore_pressure");
@@ -517,6 +538,18 @@ namespace dilatant
     statistics.add("Max fluid speed (m/s)", speeds.second);
     for (unsigned int i = 0; i < probe_pressures.size(); ++i)
       statistics.add(probes.column(i), probe_pressures[i]);
+    if (granular.dilatancy)
+      {
+        statistics.add("Smallest phi_pl", step > 0 ? granular_sources.min_plastic_fraction :
+                                                     initial_state.initial_plastic_fraction);
+        statistics.add("Largest phi_pl", step > 0 ? granular_sources.max_plastic_fraction :
+                                                    initial_state.initial_plastic_fraction);
+        statistics.add("Largest dilatancy rate |delta| |S| (1/s)",
+                       granular_sources.max_plastic_rate);
+      }
+    if (granular.shear_induced_pressure)
+      statistics.add("Max shear-induced pressure (Pa)",
+                     granular_sources.max_shear_pressure);
     if (two_phase_flow.uses_contact_pressure())
       {
         const Vector<float> p_c = cell_contact_pressure();
@@ -571,6 +604,26 @@ namespace dilatant
           << std::defaultfloat;
     if (two_phase_flow.transport && step > 0)
       log << std::setprecision(6) << std::endl;
+    if (!probe_pressures.empty())
+      {
+        log << "      probes:" << std::scientific << std::setprecision(4);
+        for (unsigned int i = 0; i < probe_pressures.size(); ++i)
+          log << (i > 0 ? "," : "") << " p = " << probe_pressures[i]
+              << " Pa at " << probes.location(i);
+        log << std::defaultfloat << std::endl;
+      }
+    if ((granular.dilatancy || granular.shear_induced_pressure) && step > 0)
+      {
+        log << "      granular:" << std::scientific << std::setprecision(4);
+        if (granular.dilatancy)
+          log << " phi_pl " << granular_sources.min_plastic_fraction << " to "
+              << granular_sources.max_plastic_fraction << ", max |delta| |S| = "
+              << granular_sources.max_plastic_rate << " 1/s";
+        if (granular.shear_induced_pressure)
+          log << (granular.dilatancy ? "," : "") << " max p_ss = "
+              << granular_sources.max_shear_pressure << " Pa";
+        log << std::defaultfloat << std::endl;
+      }
     if (reference_solution.enabled())
       log << "      reference: scaled errors u_s " << std::scientific
           << std::setprecision(2) << errors.solid_velocity << ", u_f "
@@ -652,6 +705,15 @@ namespace dilatant
                 step_limit = "Courant number";
               }
           }
+        if (granular.dilatancy && granular_sources.max_plastic_rate > 0 &&
+            time_step_control.max_plastic_change /
+                granular_sources.max_plastic_rate <
+              step_size)
+          {
+            step_size = time_step_control.max_plastic_change /
+                        granular_sources.max_plastic_rate;
+            step_limit = "dilatancy";
+          }
         if (previous_step_size > 0 && step_size > 1.2 * previous_step_size)
           {
             step_size  = 1.2 * previous_step_size;
@@ -664,6 +726,8 @@ namespace dilatant
         // to 'Maximum step cuts' times.
         const TrilinosWrappers::MPI::Vector phi_at_start =
           transport_system.solid_fraction();
+        const TrilinosWrappers::MPI::Vector phi_pl_at_start = granular.phi_pl;
+        const TrilinosWrappers::MPI::Vector p_ss_at_start   = granular.p_ss;
         for (unsigned int cut = 0;; ++cut)
           {
             try
@@ -687,12 +751,26 @@ namespace dilatant
                         "the Courant number of the new solid velocity is " +
                         format_number(transport.courant_number) +
                         " (above 1)");
+                    granular.advect(transport_system,
+                                    flow_system.get_dof_handler(),
+                                    new_flow,
+                                    step_size);
+                    granular_sources = granular.apply_sources(
+                      transport_system,
+                      flow_system.get_dof_handler(),
+                      new_flow,
+                      rheology.law,
+                      two_phase_flow.fluid_density *
+                        two_phase_flow.fluid_kinematic_viscosity,
+                      step_size);
                   }
                 break;
               }
             catch (const std::exception &failure)
               {
                 transport_system.set_solid_fraction(phi_at_start);
+                granular.phi_pl = phi_pl_at_start;
+                granular.p_ss   = p_ss_at_start;
                 flow_solution = flow_old;
                 if (cut < time_step_control.max_step_cuts)
                   {

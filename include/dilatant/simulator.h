@@ -9,6 +9,7 @@
 #include <dilatant/mesh/tank_geometry.h>
 #include <dilatant/output/field_output.h>
 #include <dilatant/output/probes.h>
+#include <dilatant/scene/granular_state.h>
 #include <dilatant/output/reference_solution.h>
 #include <dilatant/output/statistics.h>
 #include <dilatant/scene/boundary_conditions.h>
@@ -133,6 +134,9 @@ namespace dilatant
     FlowSolver         flow_solver;
     ReferenceSolution<dim> reference_solution;
     Probes<dim>        probes;
+    GranularState<dim> granular;
+    /** What the dilatancy and p_ss sources of the last step did. */
+    GranularSourceReport granular_sources;
     FieldOutput<dim>   field_output;
     Statistics         statistics;
 

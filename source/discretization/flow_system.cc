@@ -57,30 +57,33 @@ namespace dilatant
                                                owned_dofs,
                                                relevant_dofs,
                                                comm);
+    DoFTools::make_sparsity_pattern(dof_handler,
+                                    coupling,
+                                    sparsity,
+                                    constraints,
+                                    false,
+                                    Utilities::MPI::this_mpi_process(comm));
     if (contact_pressure_coupling)
       {
-        // The reconstructed contact-pressure gradient couples the solid
-        // velocity of a cell to that of its face neighbours.
-        Table<2, DoFTools::Coupling> face_coupling(2 * dim + 1, 2 * dim + 1);
-        for (unsigned int i = 0; i < 2 * dim + 1; ++i)
-          for (unsigned int j = 0; j < 2 * dim + 1; ++j)
-            face_coupling[i][j] =
-              (i < dim && j < dim) ? DoFTools::always : DoFTools::none;
-        DoFTools::make_flux_sparsity_pattern(dof_handler,
-                                             sparsity,
-                                             constraints,
-                                             false,
-                                             coupling,
-                                             face_coupling,
-                                             Utilities::MPI::this_mpi_process(comm));
+        // The reconstructed contact-pressure gradient couples the rows of
+        // a cell to the DoFs of its face neighbours (interior faces, as in
+        // assemble()); through the constraints, e.g. periodic ones, this
+        // reaches beyond face neighbours, so the pattern is built the way
+        // the matrix is assembled.
+        std::vector<types::global_dof_index> own(fe.n_dofs_per_cell()),
+          other(fe.n_dofs_per_cell());
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              cell->get_dof_indices(own);
+              for (const unsigned int f : cell->face_indices())
+                if (!cell->at_boundary(f))
+                  {
+                    cell->neighbor(f)->get_dof_indices(other);
+                    constraints.add_entries_local_to_global(own, other, sparsity, false);
+                  }
+            }
       }
-    else
-      DoFTools::make_sparsity_pattern(dof_handler,
-                                      coupling,
-                                      sparsity,
-                                      constraints,
-                                      false,
-                                      Utilities::MPI::this_mpi_process(comm));
     sparsity.compress();
     matrix.reinit(sparsity);
     preconditioner_matrix.clear();

@@ -32,6 +32,14 @@ namespace dilatant
                         "upwind transport of phi, which stays non-negative "
                         "up to 1); a step grows by at most a factor 1.2 "
                         "over the previous one. Units: none.");
+      prm.declare_entry("Maximum plastic fraction change",
+                        "1e-3",
+                        Patterns::Double(0.),
+                        "With 'Two-phase flow/Dilatancy': the step is cut so "
+                        "that phi_pl changes by at most this fraction of "
+                        "itself, |delta| |S| dt, at the rates of the last "
+                        "step (the contact pressure sees the change of "
+                        "phi_pl only from the next step on). Units: none.");
       prm.declare_entry("Maximum step cuts",
                         "4",
                         Patterns::Integer(0, 20),
@@ -55,6 +63,7 @@ namespace dilatant
       step_size = prm.get_double("Time step");
       max_courant_number = prm.get_double("Maximum Courant number");
       max_step_cuts      = prm.get_integer("Maximum step cuts");
+      max_plastic_change = prm.get_double("Maximum plastic fraction change");
       require_entry(max_courant_number > 0,
                     "Time stepping/Maximum Courant number",
                     prm.get("Maximum Courant number"),

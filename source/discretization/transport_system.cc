@@ -198,5 +198,51 @@ namespace dilatant
     return report;
   }
 
+  template <int dim>
+  void
+  TransportSystem<dim>::advect(const DoFHandler<dim>               &flow_dofs,
+                               const TrilinosWrappers::MPI::Vector &flow_solution,
+                               const double                         dt,
+                               TrilinosWrappers::MPI::Vector       &q) const
+  {
+    TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(),
+                                       dof_handler.get_communicator());
+    std::vector<types::global_dof_index> index(1), neighbor_index(1);
+    for_each_cell_fluxes(
+      dof_handler, flow_dofs, flow_solution,
+      [&](const auto &cell, const std::vector<double> &fluxes) {
+        cell->get_dof_indices(index);
+        const double own    = q[index[0]];
+        double       change = 0;
+        for (const unsigned int face_no : cell->face_indices())
+          if (fluxes[face_no] < 0 && (!cell->at_boundary(face_no) ||
+                                      cell->has_periodic_neighbor(face_no)))
+            {
+              const auto neighbor = cell->at_boundary(face_no) ?
+                                      cell->periodic_neighbor(face_no) :
+                                      cell->neighbor(face_no);
+              neighbor->get_dof_indices(neighbor_index);
+              change += fluxes[face_no] * (q[neighbor_index[0]] - own);
+            }
+        next[index[0]] = own - dt * change / cell->measure();
+      });
+    next.compress(VectorOperation::insert);
+    q = next;
+  }
+
+
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector
+  TransportSystem<dim>::make_field(const double value) const
+  {
+    TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
+                                        dof_handler.get_communicator());
+    owned = value;
+    TrilinosWrappers::MPI::Vector field(phi);
+    field = owned;
+    return field;
+  }
+
   template class TransportSystem<2>;
 } // namespace dilatant

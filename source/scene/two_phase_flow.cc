@@ -351,7 +351,8 @@ namespace dilatant
         const Tensor<1, dim> down = flow.gravity_vector();
 
         c.advection = flow.convection;
-        c.viscosity_tangent = flow.frictional_viscosity && flow.newton;
+        const bool newton = flow.frictional_viscosity && flow.newton;
+        c.viscosity_tangent = newton;
         c.contact   = flow.uses_contact_pressure();
         if (c.contact)
           contact_pressure(phi_cell, state.step_size, c);
@@ -399,7 +400,7 @@ namespace dilatant
                   law, friction, solid_pressure, shear_rate, rho_s);
                 c.solid_viscosity[q] =
                   rho_s * nu + flow.clear_fluid.background_solid_viscosity;
-                if (flow.newton)
+                if (newton)
                   {
                     // r = d ln eta / d ln |S| = I mu'(I) / mu - |S|^2 /
                     // (|S|^2 + lambda^2), 0 where nu is capped.
@@ -475,13 +476,13 @@ namespace dilatant
 
     private:
       /**
-       * p_c(phi^n) of the cell, its bulk viscosity dt phi dp_c/dphi, and
-       * the weights of the reconstructed gradient of p_c: per axis the mean
-       * of the differences to the face neighbours over their centre
-       * distance; towards a neighbour without contacts (p_c = 0) the
-       * difference is taken over the distance to the shared face, the
-       * surface of the packing; wall faces are left out. The cells must be
-       * rectangles (the tank meshes are).
+       * The solid pressure p_c(phi^n, phi_pl) + p_ss of the cell, its bulk
+       * viscosity dt phi dp_c/dphi, and the weights of the reconstructed
+       * gradient: per axis the mean of the differences to the face
+       * neighbours over their centre distance; towards a neighbour without
+       * solid pressure the difference is taken over the distance to the
+       * shared face, the surface of the packing; wall faces are left out.
+       * The cells must be rectangles (the tank meshes are).
        */
       void
       contact_pressure(const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
@@ -489,23 +490,39 @@ namespace dilatant
                        FlowCoefficients<dim> &c) const
       {
         const auto &law = *state.rheology;
-        const double phi_pl = state.plastic_fraction;
         std::vector<types::global_dof_index> index(1);
+        // phi, phi_pl and p_ss of a cell.
+        struct Packing
+        {
+          double phi, phi_pl, p_ss;
+        };
         const auto value = [&](const auto &some_cell) {
           some_cell->get_dof_indices(index);
-          return std::max(double((*state.solid_fraction)[index[0]]), 0.);
+          const auto i = index[0];
+          return Packing{std::max(double((*state.solid_fraction)[i]), 0.),
+                         state.granular ? state.granular->plastic_fraction(i) :
+                                          state.plastic_fraction,
+                         state.granular ? state.granular->shear_pressure(i) : 0.};
         };
-        const auto bulk_viscosity = [&](const double phi) {
-          return step_size * phi *
-                 physics::contact_pressure_derivative(law, phi, phi_pl);
+        const auto bulk_viscosity = [&](const Packing &k) {
+          return step_size * k.phi *
+                 physics::contact_pressure_derivative(law, k.phi, k.phi_pl);
         };
-        const double phi = value(phi_cell);
-        c.contact_pressure_start = physics::contact_pressure(law, phi, phi_pl);
-        c.contact_bulk_viscosity = bulk_viscosity(phi);
+        // The solid pressure p_c + p_ss at the start of the step; p_ss only
+        // where there are grains.
+        const auto pressure = [&](const Packing &k) {
+          return physics::contact_pressure(law, k.phi, k.phi_pl) +
+                 (k.phi > law.shear_pressure_min_fraction ? k.p_ss : 0.);
+        };
+        const Packing own = value(phi_cell);
+        const double  p_c = pressure(own);
+        c.contact_pressure_start = p_c;
+        c.contact_bulk_viscosity = bulk_viscosity(own);
 
         const unsigned int n_faces = phi_cell->n_faces();
         c.contact_faces.assign(n_faces, typename FlowCoefficients<dim>::ContactFace());
-        if (phi <= phi_pl)
+        // Cells without solid pressure (no contacts, no p_ss) get no g.
+        if (p_c <= 0)
           return;
         std::vector<unsigned int>   axis_of_face(n_faces, 0);
         std::vector<double>         length(n_faces, 0.);
@@ -517,18 +534,17 @@ namespace dilatant
               AssertThrow(!neighbor->has_children(),
                           ExcMessage("The contact pressure needs a mesh "
                                      "without hanging nodes."));
-              auto        &face  = c.contact_faces[f];
-              const double phi_n = value(neighbor);
-              face.neighbor_in_contact = phi_n > phi_pl;
+              auto          &face  = c.contact_faces[f];
+              const Packing other = value(neighbor);
+              face.neighbor_in_contact = pressure(other) > 0;
               const Tensor<1, dim> towards =
                 face.neighbor_in_contact ?
                   neighbor->center() - phi_cell->center() :
                   phi_cell->face(f)->center() - phi_cell->center();
               if (face.neighbor_in_contact)
                 {
-                  face.neighbor_pressure_start =
-                    physics::contact_pressure(law, phi_n, phi_pl);
-                  face.neighbor_bulk_viscosity = bulk_viscosity(phi_n);
+                  face.neighbor_pressure_start = pressure(other);
+                  face.neighbor_bulk_viscosity = bulk_viscosity(other);
                 }
               unsigned int axis = 0;
               for (unsigned int d = 1; d < dim; ++d)

@@ -30,6 +30,7 @@ namespace dilatant
     double step_size          = 0;
     double       max_courant_number = 0.5;
     unsigned int max_step_cuts      = 4;
+    double       max_plastic_change = 1e-3;
   };
 } // namespace dilatant
 

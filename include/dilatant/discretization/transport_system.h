@@ -69,6 +69,23 @@ namespace dilatant
             const double                               dt,
             const double                               max_solid_fraction);
 
+    /**
+     * One explicit upwind step of u_s . grad q = 0 for a property q of the
+     * grains (ghosted, the layout of phi), e.g. phi_pl or p_ss:
+     *   q_K^{n+1} = q_K^n - dt / |K| sum_inflow faces int_f (u_s . n) (q_L - q_K),
+     * a convex combination of old values while the Courant number is at
+     * most 1; through the domain boundary the cell keeps its value.
+     */
+    void
+    advect(const dealii::DoFHandler<dim>             &flow_dofs,
+           const dealii::TrilinosWrappers::MPI::Vector &flow_solution,
+           const double                               dt,
+           dealii::TrilinosWrappers::MPI::Vector     &q) const;
+
+    /** A ghosted cell field with the layout of phi, every value @p value. */
+    dealii::TrilinosWrappers::MPI::Vector
+    make_field(const double value) const;
+
     const dealii::DoFHandler<dim> &
     get_dof_handler() const
     {

@@ -32,6 +32,13 @@ namespace dilatant
       return pressure_points;
     }
 
+    /** Where probe @p i is, as written in the entry, e.g. "(0.02, 0)". */
+    const std::string &
+    location(const unsigned int i) const
+    {
+      return names[i];
+    }
+
     /** Column name of probe @p i, e.g. "Pore pressure at (0.02, 0) (Pa)". */
     std::string
     column(const unsigned int i) const;

@@ -5,6 +5,7 @@
 #include <dilatant/physics/clear_fluid.h>
 #include <dilatant/physics/drag.h>
 #include <dilatant/physics/granular_rheology.h>
+#include <dilatant/scene/granular_state.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
@@ -63,6 +64,8 @@ namespace dilatant
       /** The packing law and phi_pl, for 'Solid pressure = contact pressure'. */
       const physics::GranularRheology *rheology         = nullptr;
       double                           plastic_fraction = 0;
+      /** phi_pl and p_ss per cell if the scene evolves them. */
+      const GranularState<dim> *granular = nullptr;
     };
 
     /** BDF weights for this step, from the current and previous step sizes. */

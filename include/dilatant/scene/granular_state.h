@@ -1,0 +1,97 @@
+#ifndef dilatant_scene_granular_state_h
+#define dilatant_scene_granular_state_h
+
+#include <dilatant/physics/granular_rheology.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+namespace dilatant
+{
+  template <int dim>
+  class TransportSystem;
+
+  /** What the sources of a step did, for the step-size control. */
+  struct GranularSourceReport
+  {
+    /** Largest |delta| |S| (1/s): relative rate of change of phi_pl. */
+    double max_plastic_rate = 0;
+    /** Largest p_ss after the step (Pa). */
+    double max_shear_pressure = 0;
+    /** Smallest and largest phi_pl of cells with grains. */
+    double min_plastic_fraction = 0;
+    double max_plastic_fraction = 0;
+  };
+
+  /**
+   * The state of the packing besides phi, one value per cell like phi:
+   * the plastic solid fraction phi_pl (dilatancy) and the shear-induced
+   * pressure p_ss, each only if the scene switches it on (subsection
+   * "Two-phase flow": 'Dilatancy', 'Shear-induced pressure'). Both move
+   * with the grains (TransportSystem::advect) and change by their sources,
+   * integrated exactly over the step with |S|, I_v and phi of its end:
+   *   d phi_pl/dt = -phi_pl delta |S|,  delta = K1 (phi - phi_inf(I_v)),
+   *   d p_ss/dt   = -K2 (p_ss - p_inf) |S|.
+   */
+  template <int dim>
+  class GranularState
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    bool dilatancy              = false;
+    bool shear_induced_pressure = false;
+
+    /** phi_pl = @p initial_plastic_fraction and p_ss = 0 in every cell. */
+    void
+    initialize(const TransportSystem<dim> &transport,
+               const double                initial_plastic_fraction);
+
+    /** Move both fields with the solid velocity of the ghosted @p flow. */
+    void
+    advect(const TransportSystem<dim>                 &transport,
+           const dealii::DoFHandler<dim>               &flow_dofs,
+           const dealii::TrilinosWrappers::MPI::Vector &flow,
+           const double                                 dt);
+
+    /**
+     * The exact source update over @p dt, with phi (ghosted, per cell)
+     * and the cell means of |S| of the solid velocity of @p flow.
+     */
+    GranularSourceReport
+    apply_sources(const TransportSystem<dim>                 &transport,
+                  const dealii::DoFHandler<dim>               &flow_dofs,
+                  const dealii::TrilinosWrappers::MPI::Vector &flow,
+                  const physics::GranularRheology             &law,
+                  const double fluid_dynamic_viscosity,
+                  const double dt);
+
+    /** phi_pl of a cell (its DoF index in the phi layout). */
+    double
+    plastic_fraction(const dealii::types::global_dof_index i) const
+    {
+      return dilatancy ? double(phi_pl[i]) : uniform_plastic_fraction;
+    }
+
+    /** p_ss of a cell. */
+    double
+    shear_pressure(const dealii::types::global_dof_index i) const
+    {
+      return shear_induced_pressure ? double(p_ss[i]) : 0.;
+    }
+
+    /** Ghosted fields (empty when switched off). */
+    dealii::TrilinosWrappers::MPI::Vector phi_pl;
+    dealii::TrilinosWrappers::MPI::Vector p_ss;
+
+  private:
+    double uniform_plastic_fraction = 0;
+  };
+} // namespace dilatant
+
+#endif

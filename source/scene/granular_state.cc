@@ -1,0 +1,184 @@
+#include <dilatant/discretization/dof_cell.h>
+#include <dilatant/discretization/transport_system.h>
+#include <dilatant/scene/granular_state.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+namespace dilatant
+{
+  using namespace dealii;
+
+  template <int dim>
+  void
+  GranularState<dim>::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Two-phase flow");
+    prm.declare_entry("Dilatancy",
+                      "false",
+                      Patterns::Bool(),
+                      "Whether the plastic solid fraction phi_pl evolves by "
+                      "the dilatancy law d phi_pl/dt = -phi_pl delta |S|, "
+                      "delta = K1 (phi - phi_inf(I_v)) (a field moving with "
+                      "the grains). 'false': phi_pl is the 'Initial state/"
+                      "Initial plastic solid fraction' everywhere and "
+                      "nothing of it is stored or computed.");
+    prm.declare_entry("Shear-induced pressure",
+                      "false",
+                      Patterns::Bool(),
+                      "Whether the solid pressure includes the shear-induced "
+                      "pressure p_ss, d p_ss/dt = -K2 (p_ss - p_inf) |S| (a "
+                      "field moving with the grains, 0 at t = 0), so that "
+                      "p_s = p_c + p_ss. 'false': p_s = p_c and nothing of "
+                      "it is stored or computed.");
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  GranularState<dim>::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Two-phase flow");
+    dilatancy              = prm.get_bool("Dilatancy");
+    shear_induced_pressure = prm.get_bool("Shear-induced pressure");
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  GranularState<dim>::initialize(const TransportSystem<dim> &transport,
+                                 const double initial_plastic_fraction)
+  {
+    uniform_plastic_fraction = initial_plastic_fraction;
+    if (dilatancy)
+      phi_pl = transport.make_field(initial_plastic_fraction);
+    if (shear_induced_pressure)
+      p_ss = transport.make_field(0.);
+  }
+
+
+
+  template <int dim>
+  void
+  GranularState<dim>::advect(const TransportSystem<dim>          &transport,
+                             const DoFHandler<dim>               &flow_dofs,
+                             const TrilinosWrappers::MPI::Vector &flow,
+                             const double                         dt)
+  {
+    if (dilatancy)
+      transport.advect(flow_dofs, flow, dt, phi_pl);
+    if (shear_induced_pressure)
+      transport.advect(flow_dofs, flow, dt, p_ss);
+  }
+
+
+
+  template <int dim>
+  GranularSourceReport
+  GranularState<dim>::apply_sources(const TransportSystem<dim>          &transport,
+                                    const DoFHandler<dim>               &flow_dofs,
+                                    const TrilinosWrappers::MPI::Vector &flow,
+                                    const physics::GranularRheology     &law,
+                                    const double fluid_dynamic_viscosity,
+                                    const double dt)
+  {
+    GranularSourceReport report;
+    report.min_plastic_fraction = std::numeric_limits<double>::max();
+    report.max_plastic_fraction = 0;
+    if (!dilatancy && !shear_induced_pressure)
+      return report;
+
+    const QGauss<dim>                quadrature(2);
+    FEValues<dim>                    values(flow_dofs.get_fe(), quadrature,
+                                            update_gradients | update_JxW_values);
+    std::vector<SymmetricTensor<2, dim>> e(quadrature.size());
+    const FEValuesExtractors::Vector solid(0);
+    const auto &dofs = transport.get_dof_handler();
+    const auto &phi  = transport.solid_fraction();
+    TrilinosWrappers::MPI::Vector next_pl, next_ss;
+    if (dilatancy)
+      next_pl.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
+    if (shear_induced_pressure)
+      next_ss.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
+    std::vector<types::global_dof_index> index(1);
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(index);
+          const auto i = index[0];
+          values.reinit(dof_cell<dim>(cell, flow_dofs));
+          values[solid].get_function_symmetric_gradients(flow, e);
+          // Cell mean of |S| = sqrt(2 S:S), S the 3-D deviator.
+          double shear_rate = 0, volume = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const double tr = trace(e[q]);
+              shear_rate += std::sqrt(std::max(2 * (e[q] * e[q] - tr * tr / 3), 0.)) *
+                            values.JxW(q);
+              volume += values.JxW(q);
+            }
+          shear_rate /= volume;
+
+          const double phi_K  = std::max(double(phi[i]), 0.);
+          const double phi_pl = plastic_fraction(i);
+          const double p_s =
+            physics::contact_pressure(law, phi_K, phi_pl) + shear_pressure(i);
+          const double I =
+            physics::viscous_number(law, fluid_dynamic_viscosity, shear_rate, p_s);
+          if (dilatancy)
+            {
+              const double delta = physics::dilatancy_coefficient(
+                law, phi_K, physics::equilibrium_solid_fraction(law, I));
+              next_pl[i] = physics::evolved_plastic_fraction(phi_pl, delta,
+                                                             shear_rate, dt);
+              if (phi_K > law.shear_pressure_min_fraction)
+                {
+                  report.max_plastic_rate =
+                    std::max(report.max_plastic_rate, std::abs(delta) * shear_rate);
+                  report.min_plastic_fraction =
+                    std::min(report.min_plastic_fraction, double(next_pl[i]));
+                  report.max_plastic_fraction =
+                    std::max(report.max_plastic_fraction, double(next_pl[i]));
+                }
+            }
+          if (shear_induced_pressure)
+            {
+              const double p_inf = physics::stationary_shear_pressure(
+                law, fluid_dynamic_viscosity, shear_rate, phi_K);
+              // No grains, no shear-induced pressure.
+              next_ss[i] = phi_K > law.shear_pressure_min_fraction ?
+                             physics::relaxed_shear_pressure(law,
+                                                             shear_pressure(i),
+                                                             p_inf,
+                                                             shear_rate,
+                                                             dt) :
+                             0.;
+              report.max_shear_pressure =
+                std::max(report.max_shear_pressure, double(next_ss[i]));
+            }
+        }
+    const MPI_Comm comm = dofs.get_communicator();
+    if (dilatancy)
+      {
+        next_pl.compress(VectorOperation::insert);
+        phi_pl = next_pl;
+      }
+    if (shear_induced_pressure)
+      {
+        next_ss.compress(VectorOperation::insert);
+        p_ss = next_ss;
+      }
+    report.max_plastic_rate   = Utilities::MPI::max(report.max_plastic_rate, comm);
+    report.max_shear_pressure = Utilities::MPI::max(report.max_shear_pressure, comm);
+    report.min_plastic_fraction = Utilities::MPI::min(report.min_plastic_fraction, comm);
+    report.max_plastic_fraction = Utilities::MPI::max(report.max_plastic_fraction, comm);
+    return report;
+  }
+
+  template class GranularState<2>;
+} // namespace dilatant
