@@ -133,6 +133,7 @@ namespace dilatant
     flow_old      = flow_system.make_ghosted_vector();
     flow_older    = flow_system.make_ghosted_vector();
     flow_solver.clear();
+    smallest_cell = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(double(dim));
     transport_system.setup_dofs();
     transport_system.interpolate_solid_fraction(
       typename InitialState<dim>::SolidFraction(initial_state, geometry));
@@ -296,32 +297,41 @@ namespace dilatant
 
   namespace
   {
-    /** Largest |u_s| and |u_f| at the velocity nodes. */
+    /** Largest |u_s|, |u_f| and |u_f - u_s| at the velocity nodes. */
+    struct Speeds
+    {
+      double solid = 0, fluid = 0, relative = 0;
+    };
+
     template <int dim>
-    std::pair<double, double>
+    Speeds
     max_speeds(const DoFHandler<dim>               &dof_handler,
                const TrilinosWrappers::MPI::Vector &solution)
     {
       const Quadrature<dim> nodes(
         dof_handler.get_fe().base_element(0).get_unit_support_points());
       FEValues<dim> fe_values(dof_handler.get_fe(), nodes, update_values);
-      std::vector<Tensor<1, dim>>      u(nodes.size());
+      std::vector<Tensor<1, dim>>      u_s(nodes.size()), u_f(nodes.size());
       const FEValuesExtractors::Vector solid(0), fluid(dim);
-      double                           speed[2] = {0, 0};
+      Speeds                           speeds;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
-            fe_values[solid].get_function_values(solution, u);
-            for (const auto &v : u)
-              speed[0] = std::max(speed[0], v.norm());
-            fe_values[fluid].get_function_values(solution, u);
-            for (const auto &v : u)
-              speed[1] = std::max(speed[1], v.norm());
+            fe_values[solid].get_function_values(solution, u_s);
+            fe_values[fluid].get_function_values(solution, u_f);
+            for (unsigned int q = 0; q < nodes.size(); ++q)
+              {
+                speeds.solid    = std::max(speeds.solid, u_s[q].norm());
+                speeds.fluid    = std::max(speeds.fluid, u_f[q].norm());
+                speeds.relative = std::max(speeds.relative, (u_f[q] - u_s[q]).norm());
+              }
           }
       const MPI_Comm comm = dof_handler.get_communicator();
-      return {Utilities::MPI::max(speed[0], comm),
-              Utilities::MPI::max(speed[1], comm)};
+      speeds.solid    = Utilities::MPI::max(speeds.solid, comm);
+      speeds.fluid    = Utilities::MPI::max(speeds.fluid, comm);
+      speeds.relative = Utilities::MPI::max(speeds.relative, comm);
+      return speeds;
     }
   } // namespace
 
@@ -534,8 +544,8 @@ namespace dilatant
                    static_cast<unsigned long long>(flow.linear_iterations));
     statistics.add("MUMPS factorizations",
                    static_cast<unsigned long long>(flow.factorizations));
-    statistics.add("Max solid speed (m/s)", speeds.first);
-    statistics.add("Max fluid speed (m/s)", speeds.second);
+    statistics.add("Max solid speed (m/s)", speeds.solid);
+    statistics.add("Max fluid speed (m/s)", speeds.fluid);
     for (unsigned int i = 0; i < probe_pressures.size(); ++i)
       statistics.add(probes.column(i), probe_pressures[i]);
     if (granular.dilatancy)
@@ -587,8 +597,8 @@ namespace dilatant
           log << " " << flow.linear_iterations << " iterations";
         log << ", " << flow.factorizations << " factorizations"
             << std::scientific << std::setprecision(4)
-            << "; max |u_s| = " << speeds.first
-            << " m/s, max |u_f| = " << speeds.second << " m/s"
+            << "; max |u_s| = " << speeds.solid
+            << " m/s, max |u_f| = " << speeds.fluid << " m/s"
             << std::defaultfloat << std::endl;
       }
     if (two_phase_flow.transport && step > 0)
@@ -703,6 +713,32 @@ namespace dilatant
               {
                 step_size  = courant_limited;
                 step_limit = "Courant number";
+              }
+          }
+        if (two_phase_flow.transport)
+          {
+            // The fluid and the relative velocity cross at most 'Maximum
+            // Courant number' of the smallest cell per step, and phi changes
+            // by at most 'Maximum solid fraction change' at the rates of the
+            // last step.
+            const Speeds last = max_speeds(flow_system.get_dof_handler(), flow_old);
+            const double fastest = std::max(last.fluid, last.relative);
+            if (fastest > 0 &&
+                time_step_control.max_courant_number * smallest_cell / fastest <
+                  step_size)
+              {
+                step_size = time_step_control.max_courant_number *
+                            smallest_cell / fastest;
+                step_limit = "fluid Courant number";
+              }
+            if (previous_step_size > 0 && transport.max_change > 0 &&
+                time_step_control.max_solid_fraction_change *
+                    previous_step_size / transport.max_change <
+                  step_size)
+              {
+                step_size = time_step_control.max_solid_fraction_change *
+                            previous_step_size / transport.max_change;
+                step_limit = "change of phi";
               }
           }
         if (granular.dilatancy && granular_sources.max_plastic_rate > 0 &&

@@ -30,8 +30,17 @@ namespace dilatant
                         "Steps are cut so that the solid moves at most this "
                         "fraction of a cell per step (Courant number of the "
                         "upwind transport of phi, which stays non-negative "
-                        "up to 1); a step grows by at most a factor 1.2 "
-                        "over the previous one. Units: none.");
+                        "up to 1), and the fluid and the relative velocity "
+                        "u_f - u_s at most this fraction of the smallest "
+                        "cell (at the largest nodal speeds of the last "
+                        "step); a step grows by at most a factor 1.2 over "
+                        "the previous one. Units: none.");
+      prm.declare_entry("Maximum solid fraction change",
+                        "0.05",
+                        Patterns::Double(0.),
+                        "The step is cut so that phi of a cell changes by "
+                        "at most this per step, at the rate of the last "
+                        "step. Units: none.");
       prm.declare_entry("Maximum plastic fraction change",
                         "1e-3",
                         Patterns::Double(0.),
@@ -64,6 +73,7 @@ namespace dilatant
       max_courant_number = prm.get_double("Maximum Courant number");
       max_step_cuts      = prm.get_integer("Maximum step cuts");
       max_plastic_change = prm.get_double("Maximum plastic fraction change");
+      max_solid_fraction_change = prm.get_double("Maximum solid fraction change");
       require_entry(max_courant_number > 0,
                     "Time stepping/Maximum Courant number",
                     prm.get("Maximum Courant number"),

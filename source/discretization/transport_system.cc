@@ -189,11 +189,14 @@ namespace dilatant
               report.limiter_volume += (bounded - value) * cell->measure();
               next[index[0]] = bounded;
             }
+          report.max_change =
+            std::max(report.max_change, std::abs(bounded - phi[index[0]]));
         }
     next.compress(VectorOperation::insert);
     report.courant_number = Utilities::MPI::max(report.courant_number, comm);
     report.limited_cells  = Utilities::MPI::sum(report.limited_cells, comm);
     report.limiter_volume = Utilities::MPI::sum(report.limiter_volume, comm);
+    report.max_change     = Utilities::MPI::max(report.max_change, comm);
     phi                   = next;
     return report;
   }

@@ -31,6 +31,7 @@ namespace dilatant
     double       max_courant_number = 0.5;
     unsigned int max_step_cuts      = 4;
     double       max_plastic_change = 1e-3;
+    double       max_solid_fraction_change = 0.05;
   };
 } // namespace dilatant
 

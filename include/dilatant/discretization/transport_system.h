@@ -18,6 +18,8 @@ namespace dilatant
      *  volume that setting back added (negative: removed), m^2 in 2D. */
     unsigned int limited_cells  = 0;
     double       limiter_volume = 0;
+    /** Largest |phi^{n+1} - phi^n| of a cell in the step. */
+    double max_change = 0;
   };
 
   /**
