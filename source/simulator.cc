@@ -84,8 +84,9 @@ namespace dilatant
     require_entry(!(granular.dilatancy || granular.shear_induced_pressure) ||
                     (two_phase_flow.uses_contact_pressure() &&
                      two_phase_flow.transport),
-                  "Two-phase flow/Dilatancy",
-                  granular.dilatancy ? "true" : "false",
+                  granular.dilatancy ? "Two-phase flow/Dilatancy" :
+                                       "Two-phase flow/Shear-induced pressure",
+                  "true",
                   "dilatancy and the shear-induced pressure need 'Solid "
                   "pressure = contact pressure' and 'Transport solid "
                   "fraction = true'");

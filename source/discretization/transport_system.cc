@@ -68,6 +68,21 @@ namespace dilatant
   namespace
   {
     /**
+     * The cell across face @p f of @p cell (across a periodic boundary
+     * too), or an invalid iterator on the domain boundary.
+     */
+    template <typename Iterator>
+    Iterator
+    cell_across(const Iterator &cell, const unsigned int f)
+    {
+      if (!cell->at_boundary(f))
+        return cell->neighbor(f);
+      if (cell->has_periodic_neighbor(f))
+        return cell->periodic_neighbor(f);
+      return Iterator();
+    }
+
+    /**
      * Calls @p f(cell, fluxes) for every locally owned cell, fluxes[f] =
      * int_face u_s . n (m^2/s in 2D) over face f, n the cell's outward
      * normal. The flow and phi DoF handlers share the triangulation.
@@ -154,15 +169,12 @@ namespace dilatant
                 outflow += flux;
                 change += flux * own;
               }
-            else if (!cell->at_boundary(face_no) ||
-                     cell->has_periodic_neighbor(face_no))
+            else if (const auto neighbor = cell_across(cell, face_no);
+                     neighbor.state() == IteratorState::valid)
               {
                 // Inflow from the neighbour (across a periodic boundary
                 // too); through the domain boundary clear fluid (phi = 0)
                 // enters.
-                const auto neighbor = cell->at_boundary(face_no) ?
-                                        cell->periodic_neighbor(face_no) :
-                                        cell->neighbor(face_no);
                 AssertThrow(!neighbor->has_children(),
                             ExcMessage("Transport on adaptive meshes is not "
                                        "implemented yet."));
@@ -218,15 +230,13 @@ namespace dilatant
         const double own    = q[index[0]];
         double       change = 0;
         for (const unsigned int face_no : cell->face_indices())
-          if (fluxes[face_no] < 0 && (!cell->at_boundary(face_no) ||
-                                      cell->has_periodic_neighbor(face_no)))
-            {
-              const auto neighbor = cell->at_boundary(face_no) ?
-                                      cell->periodic_neighbor(face_no) :
-                                      cell->neighbor(face_no);
-              neighbor->get_dof_indices(neighbor_index);
-              change += fluxes[face_no] * (q[neighbor_index[0]] - own);
-            }
+          if (fluxes[face_no] < 0)
+            if (const auto neighbor = cell_across(cell, face_no);
+                neighbor.state() == IteratorState::valid)
+              {
+                neighbor->get_dof_indices(neighbor_index);
+                change += fluxes[face_no] * (q[neighbor_index[0]] - own);
+              }
         next[index[0]] = own - dt * change / cell->measure();
       });
     next.compress(VectorOperation::insert);
