@@ -78,6 +78,8 @@ namespace dilatant
                               std::cos(two_phase_flow.slope_angle));
     flow_solver.parse_parameters(prm);
     flow_system.use_contact_pressure(two_phase_flow.uses_contact_pressure());
+    if (initial_state.settling_time > 0)
+      boundary_conditions.set_gate(geometry.column_length, geometry.tank_height);
     reference_solution.parse_parameters(prm);
     probes.parse_parameters(prm);
     granular.parse_parameters(prm);
@@ -407,6 +409,24 @@ namespace dilatant
 
 
   template <int dim>
+  double
+  Simulator<dim>::solid_volume_beyond(const double x, const bool beyond) const
+  {
+    double                               volume = 0;
+    std::vector<types::global_dof_index> index(1);
+    for (const auto &cell :
+         transport_system.get_dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned() && (cell->center()[0] > x) == beyond)
+        {
+          cell->get_dof_indices(index);
+          volume += transport_system.solid_fraction()[index[0]] * cell->measure();
+        }
+    return Utilities::MPI::sum(volume, comm);
+  }
+
+
+
+  template <int dim>
   Vector<float>
   Simulator<dim>::cell_contact_pressure() const
   {
@@ -685,8 +705,13 @@ namespace dilatant
     setup_mesh_and_fields();
     print_mesh_summary();
 
-    double       time = 0;
+    // A settling stage runs from t = -(settling time) to the release at 0.
+    double       time = -initial_state.settling_time;
     unsigned int step = 0;
+    if (time < 0)
+      log << "Settling stage: the column settles behind its gate at x = "
+          << geometry.column_length << " m (the full tank height) until t = 0."
+          << std::endl;
     // Without inertia the flow is an instantaneous balance, defined at
     // t = 0 too; with inertia it starts from rest.
     FlowStepReport flow;
@@ -837,8 +862,26 @@ namespace dilatant
                   output_directory + "/" + saved + "' and the statistics.");
               }
           }
+        const bool released = time < 0 && time + step_size >= -1e-12;
         time += step_size;
         ++step;
+        if (released)
+          {
+            // Exactly t = 0 (the steps of the stage end there). Without the
+            // gate other DoFs are constrained: new pattern, new factors.
+            time = 0;
+            flow_system.rebuild_constraints_and_pattern(
+              [this](const DoFHandler<dim> &dofs, AffineConstraints<double> &c) {
+                boundary_conditions.make_flow_constraints(dofs, c, 1.);
+              },
+              !boundary_conditions.pressure_is_prescribed());
+            flow_solver.clear();
+            log << "Gate removed at t = 0: solid volume behind it "
+                << solid_volume_beyond(geometry.column_length, false)
+                << " m^2, beyond it "
+                << solid_volume_beyond(geometry.column_length, true) << " m^2"
+                << std::endl;
+          }
         previous_step_size = step_size;
         record_step(step, time, step_size, time_step_control.finished(time),
                     flow);

@@ -90,6 +90,10 @@ namespace dilatant
     void
     write_solid_fraction_rows(const std::string &filename, const double time) const;
 
+    /** Solid volume of the cells with centre beyond x (or not). */
+    double
+    solid_volume_beyond(const double x, const bool beyond) const;
+
     /** p_c(phi, phi_pl) of the locally owned cells (0 elsewhere). */
     dealii::Vector<float>
     cell_contact_pressure() const;

@@ -43,6 +43,18 @@ namespace dilatant
     owned_dofs = dof_handler.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
 
+    rebuild_constraints_and_pattern(boundary_constraints, fix_pressure_constant);
+    rhs.reinit(owned_dofs, dof_handler.get_communicator());
+  }
+
+
+
+  template <int dim>
+  void
+  FlowSystem<dim>::rebuild_constraints_and_pattern(
+    const ConstraintBuilder &boundary_constraints,
+    const bool               fix_pressure_constant)
+  {
     update_constraints(boundary_constraints, fix_pressure_constant);
 
     // Every component couples with every other. The system has no
@@ -87,7 +99,6 @@ namespace dilatant
     sparsity.compress();
     matrix.reinit(sparsity);
     preconditioner_matrix.clear();
-    rhs.reinit(owned_dofs, comm);
   }
 
 

@@ -100,7 +100,9 @@ namespace dilatant
   double
   TimeStepControl::next_step_size(const double time) const
   {
-    const double remaining = end_time - time;
+    // Before t = 0 (a settling stage) steps end exactly at t = 0.
+    const double target    = time < -1e-9 * step_size ? 0. : end_time;
+    const double remaining = target - time;
     // Take the remainder in one step when a full step would leave a sliver.
     return remaining < step_size * (1 + 1e-9) ? remaining : step_size;
   }

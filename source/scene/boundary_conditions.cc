@@ -4,7 +4,9 @@
 #include <dilatant/scene/boundary_conditions.h>
 
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/fe/component_mask.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
@@ -184,6 +186,33 @@ namespace dilatant
                                              boundary_id("right"),
                                              0,
                                              constraints);
+    if (gate && time <= 0)
+      {
+        // The gate of the settling stage: zero x-velocity of both phases
+        // on the line x = gate_x, 0 <= y <= gate_height; on owned and ghost
+        // cells alike, so that every rank constrains the same DoFs.
+        const auto        &fe = dof_handler.get_fe();
+        const Quadrature<dim> support(fe.get_unit_support_points());
+        FEValues<dim>        values(fe, support, update_quadrature_points);
+        std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+        const double tolerance = 1e-9 * std::max(gate_x, gate_height);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (!cell->is_artificial())
+            {
+              values.reinit(cell);
+              cell->get_dof_indices(indices);
+              for (unsigned int i = 0; i < indices.size(); ++i)
+                {
+                  const unsigned int component = fe.system_to_component_index(i).first;
+                  const Point<dim>  &point     = values.quadrature_point(i);
+                  if ((component == 0 || component == dim) &&
+                      std::abs(point[0] - gate_x) < tolerance &&
+                      point[dim - 1] <= gate_height + tolerance &&
+                      !constraints.is_constrained(indices[i]))
+                    constraints.add_line(indices[i]);
+                }
+            }
+      }
     // interpolate_boundary_values() leaves DoFs that are already constrained
     // alone, so the order of the passes sets the precedence at corners:
     // full velocity (no-slip, prescribed), then pressure, then single

@@ -69,6 +69,15 @@ namespace dilatant
                const bool               fix_pressure_constant = false);
 
     /**
+     * Rebuild the constraints and the sparsity pattern on the current DoFs,
+     * for constraints that change which DoFs are constrained (e.g. a gate
+     * that is removed); solution vectors keep their layout.
+     */
+    void
+    rebuild_constraints_and_pattern(const ConstraintBuilder &boundary_constraints,
+                                    const bool               fix_pressure_constant);
+
+    /**
      * Rebuild hanging-node and boundary constraints on the current DoFs,
      * e.g. for boundary values at a new time. The constrained DoFs must be
      * those of setup_dofs() (the sparsity pattern is kept).

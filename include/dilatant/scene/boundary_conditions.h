@@ -81,6 +81,20 @@ namespace dilatant
     void
     make_periodic(dealii::parallel::distributed::Triangulation<dim> &triangulation) const;
 
+    /**
+     * Hold both phases at x = @p position for 0 <= y <= @p height (zero
+     * x-velocity: an impermeable, free-slip gate) in the constraints of
+     * every time t <= 0; removed for t > 0 (the DoFs it constrains
+     * change: rebuild the sparsity pattern then).
+     */
+    void
+    set_gate(const double position, const double height)
+    {
+      gate        = true;
+      gate_x      = position;
+      gate_height = height;
+    }
+
     /** Whether some boundary prescribes the pore pressure level. */
     bool
     pressure_is_prescribed() const;
@@ -100,6 +114,8 @@ namespace dilatant
     };
     std::map<std::string, BoundaryData> boundaries;
     bool                                periodic = false;
+    bool                                gate     = false;
+    double                              gate_x = 0, gate_height = 0;
   };
 } // namespace dilatant
 
