@@ -265,7 +265,11 @@ namespace dilatant
               break;
             if (k == max_iterations)
               throw std::runtime_error(
-                "the Picard iterations of the flow at t = " +
+                std::string("the ") +
+                (two_phase_flow.frictional_viscosity && two_phase_flow.newton ?
+                   "Newton" :
+                   "Picard") +
+                " iterations of the flow at t = " +
                 format_number(time) + " s did not converge in " +
                 std::to_string(max_iterations) +
                 " iterations (relative residual " +
@@ -706,7 +710,8 @@ namespace dilatant
     print_mesh_summary();
 
     // A settling stage runs from t = -(settling time) to the release at 0.
-    double       time = -initial_state.settling_time;
+    double       time =
+      initial_state.settling_time > 0 ? -initial_state.settling_time : 0.;
     unsigned int step = 0;
     if (time < 0)
       log << "Settling stage: the column settles behind its gate at x = "
