@@ -402,20 +402,10 @@ namespace dilatant
                   rho_s * nu + flow.clear_fluid.background_solid_viscosity;
                 if (newton)
                   {
-                    // r = d ln eta / d ln |S| = I mu'(I) / mu - |S|^2 /
-                    // (|S|^2 + lambda^2), 0 where nu is capped.
                     const double I = physics::viscous_number(
                       law, rho_f * nu_f, shear_rate, solid_pressure);
-                    const double lambda = law.shear_rate_regularization;
-                    const double slope =
-                      law.friction_increment * law.reference_viscous_number /
-                      std::pow(law.reference_viscous_number + I, 2);
-                    const double r =
-                      nu < law.max_solid_viscosity && friction > 0 ?
-                        I * slope / friction -
-                          shear_rate * shear_rate /
-                            (shear_rate * shear_rate + lambda * lambda) :
-                        0.;
+                    const double r = physics::frictional_viscosity_log_slope(
+                      law, I, friction, nu, shear_rate);
                     c.solid_viscosity_slope[q] = rho_s * nu * r;
                     c.solid_strain_rate[q]     = strain_rate[q];
                   }

@@ -94,4 +94,15 @@ main()
             << " Pa\n"
             << "phi_pl after delta |S| dt = 0.4: "
             << evolved_plastic_fraction(0.6, 0.4, 2, 0.5) << '\n';
+
+  // Newton slope r = I mu'(I)/mu - |S|^2/(|S|^2 + lambda^2): at I = I_0 =
+  // 0.004, mu = 0.425 + 0.34/2 = 0.595, mu' = 0.34 * 0.004 / 0.008^2 =
+  // 21.25, I mu'/mu = 1/7; |S| = 1 >> lambda: r = 1/7 - 1 = -0.857143;
+  // |S| = lambda = 1e-6: r = 1/7 - 1/2 = -0.357143; nu at the cap 1e5: 0.
+  std::cout << "Newton slope, |S| 1: "
+            << frictional_viscosity_log_slope(r, 0.004, 0.595, 1, 1)
+            << ", |S| lambda: "
+            << frictional_viscosity_log_slope(r, 0.004, 0.595, 1, 1e-6)
+            << ", at the cap: "
+            << frictional_viscosity_log_slope(r, 0.004, 0.595, 1e5, 1) << '\n';
 }

@@ -164,6 +164,28 @@ namespace dilatant
       return std::min(nu, r.max_solid_viscosity);
     }
 
+    /**
+     * r = d ln eta_s / d ln |S| of the frictional viscosity eta_s = rho_s
+     * nu_s at fixed p_s, for its Newton linearisation:
+     *   r = I_v mu'(I_v) / mu - |S|^2 / (|S|^2 + lambda_r^2),
+     * mu' = dmu I_0 / (I_0 + I_v)^2; 0 where nu_s is at its cap (or mu = 0).
+     */
+    inline double
+    frictional_viscosity_log_slope(const GranularRheology &r,
+                                   const double            viscous_number,
+                                   const double            friction,
+                                   const double            kinematic_viscosity,
+                                   const double            shear_rate)
+    {
+      if (kinematic_viscosity >= r.max_solid_viscosity || friction <= 0)
+        return 0;
+      const double slope = r.friction_increment * r.reference_viscous_number /
+                           std::pow(r.reference_viscous_number + viscous_number, 2);
+      const double lambda = r.shear_rate_regularization;
+      return viscous_number * slope / friction -
+             shear_rate * shear_rate / (shear_rate * shear_rate + lambda * lambda);
+    }
+
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
     inline double
     equilibrium_solid_fraction(const GranularRheology &r, const double viscous_number)
