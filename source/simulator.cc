@@ -10,7 +10,6 @@
 #include <dilatant/input_error.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <cmath>
 #include <iomanip>
@@ -225,7 +224,6 @@ namespace dilatant
     state.step_size           = step_size;
     state.bdf = two_phase_flow.bdf_weights(step_size, previous_step_size, step);
     state.rheology         = &rheology.law;
-    state.plastic_fraction = initial_state.initial_plastic_fraction;
     state.granular         = &granular;
 
     const bool block_preconditioner = flow_solver.needs_block_preconditioner();

@@ -1,4 +1,5 @@
 #include <dilatant/discretization/flow_system.h>
+#include <dilatant/physics/strain_rate.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_renumbering.h>
@@ -240,7 +241,7 @@ namespace dilatant
                 {
                   const SymmetricTensor<2, dim> &e_k = c.solid_strain_rate[k];
                   const double tr_k = trace(e_k);
-                  const double norm = e_k * e_k - tr_k * tr_k / 3;
+                  const double norm = physics::deviatoric_square(e_k);
                   if (norm > 0 && c.solid_viscosity_slope[k] != 0)
                     {
                       tangent = 2 * c.solid_viscosity_slope[k] / norm;

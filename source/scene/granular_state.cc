@@ -1,5 +1,6 @@
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/transport_system.h>
+#include <dilatant/physics/strain_rate.h>
 #include <dilatant/scene/granular_state.h>
 
 #include <deal.II/base/mpi.h>
@@ -117,9 +118,7 @@ namespace dilatant
           double shear_rate = 0, volume = 0;
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              const double tr = trace(e[q]);
-              shear_rate += std::sqrt(std::max(2 * (e[q] * e[q] - tr * tr / 3), 0.)) *
-                            values.JxW(q);
+              shear_rate += physics::shear_rate(e[q]) * values.JxW(q);
               volume += values.JxW(q);
             }
           shear_rate /= volume;

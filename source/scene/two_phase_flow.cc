@@ -2,6 +2,7 @@
 #include <dilatant/discretization/flow_system.h>
 #include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
+#include <dilatant/physics/strain_rate.h>
 #include <dilatant/scene/two_phase_flow.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -385,25 +386,16 @@ namespace dilatant
             if (flow.frictional_viscosity)
               {
                 const auto &law = *state.rheology;
-                const SymmetricTensor<2, dim> deviator =
-                  strain_rate[q] -
-                  (trace(strain_rate[q]) / 3) * unit_symmetric_tensor<dim>();
-                // |S| = sqrt(2 S:S) with the out-of-plane part -tr/3 of S.
-                const double tr3 = trace(strain_rate[q]) / 3;
-                const double shear_rate =
-                  std::sqrt(2 * (deviator * deviator + (dim == 2 ? tr3 * tr3 : 0.)));
-                const double friction = physics::friction_coefficient(
-                  law,
-                  physics::viscous_number(law, rho_f * nu_f, shear_rate,
-                                          solid_pressure));
+                const double shear_rate = physics::shear_rate(strain_rate[q]);
+                const double I          = physics::viscous_number(
+                  law, rho_f * nu_f, shear_rate, solid_pressure);
+                const double friction = physics::friction_coefficient(law, I);
                 const double nu = physics::solid_kinematic_viscosity(
                   law, friction, solid_pressure, shear_rate, rho_s);
                 c.solid_viscosity[q] =
                   rho_s * nu + flow.clear_fluid.background_solid_viscosity;
                 if (newton)
                   {
-                    const double I = physics::viscous_number(
-                      law, rho_f * nu_f, shear_rate, solid_pressure);
                     const double r = physics::frictional_viscosity_log_slope(
                       law, I, friction, nu, shear_rate);
                     c.solid_viscosity_slope[q] = rho_s * nu * r;
@@ -480,6 +472,7 @@ namespace dilatant
                        FlowCoefficients<dim> &c) const
       {
         const auto &law = *state.rheology;
+        Assert(state.granular != nullptr, ExcInternalError());
         std::vector<types::global_dof_index> index(1);
         // phi, phi_pl and p_ss of a cell.
         struct Packing
@@ -490,9 +483,8 @@ namespace dilatant
           some_cell->get_dof_indices(index);
           const auto i = index[0];
           return Packing{std::max(double((*state.solid_fraction)[i]), 0.),
-                         state.granular ? state.granular->plastic_fraction(i) :
-                                          state.plastic_fraction,
-                         state.granular ? state.granular->shear_pressure(i) : 0.};
+                         state.granular->plastic_fraction(i),
+                         state.granular->shear_pressure(i)};
         };
         const auto bulk_viscosity = [&](const Packing &k) {
           return step_size * k.phi *

@@ -6,6 +6,7 @@
 // (contact 5e-3 below phi_rcp, p_inf distance 1e-2, mixture gap 1e-2).
 
 #include <dilatant/physics/granular_rheology.h>
+#include <dilatant/physics/strain_rate.h>
 
 #include <iomanip>
 #include <iostream>
@@ -105,4 +106,13 @@ main()
             << frictional_viscosity_log_slope(r, 0.004, 0.595, 1, 1e-6)
             << ", at the cap: "
             << frictional_viscosity_log_slope(r, 0.004, 0.595, 1e5, 1) << '\n';
+
+  // |S| = sqrt(2 S:S), S the 3-D deviator of e: simple shear u = (2 y, 0)
+  // (e_xy = 1): 2 = gamma; plane compaction e_yy = -1: S:S = 1 - 1/3,
+  // |S| = sqrt(4/3) = 1.1547.
+  dealii::SymmetricTensor<2, 2> shear, compaction;
+  shear[0][1]      = 1;
+  compaction[1][1] = -1;
+  std::cout << "shear rate, simple shear 2: " << shear_rate(shear)
+            << ", plane compaction 1: " << shear_rate(compaction) << '\n';
 }

@@ -61,11 +61,13 @@ namespace dilatant
        * all zero without inertia.
        */
       std::array<double, 3> bdf = {{0, 0, 0}};
-      /** The packing law and phi_pl, for 'Solid pressure = contact pressure'. */
-      const physics::GranularRheology *rheology         = nullptr;
-      double                           plastic_fraction = 0;
-      /** phi_pl and p_ss per cell if the scene evolves them. */
-      const GranularState<dim> *granular = nullptr;
+      /**
+       * The packing law, and phi_pl and p_ss per cell (uniform phi_pl and
+       * no p_ss where the scene does not evolve them), for 'Solid pressure
+       * = contact pressure'.
+       */
+      const physics::GranularRheology *rheology = nullptr;
+      const GranularState<dim>        *granular = nullptr;
     };
 
     /** BDF weights for this step, from the current and previous step sizes. */
