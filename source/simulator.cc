@@ -517,6 +517,8 @@ namespace dilatant
     flow_fields = shown;
     const auto speeds =
       max_speeds(flow_system.get_dof_handler(), flow_fields);
+    // For the step-size control of the next step.
+    last_fastest_fluid_speed = std::max(speeds.fluid, speeds.relative);
 
     std::string fields_file = "-";
     if (field_output.due(time, last_step))
@@ -750,8 +752,7 @@ namespace dilatant
             // Courant number' of the smallest cell per step, and phi changes
             // by at most 'Maximum solid fraction change' at the rates of the
             // last step.
-            const Speeds last = max_speeds(flow_system.get_dof_handler(), flow_old);
-            const double fastest = std::max(last.fluid, last.relative);
+            const double fastest = last_fastest_fluid_speed;
             if (fastest > 0 &&
                 time_step_control.max_courant_number * smallest_cell / fastest <
                   step_size)

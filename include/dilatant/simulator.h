@@ -125,7 +125,9 @@ namespace dilatant
     std::string last_fields_file   = "-";
     /** Solid volume at t = 0, the reference of the conservation check. */
     double initial_solid_volume = 0;
-    /** Width of the smallest cell (m), for the fluid Courant number. */
+    /** max(|u_f|, |u_f - u_s|) of the last recorded step (m/s), and the
+     *  width of the smallest cell (m), for the fluid Courant number. */
+    double last_fastest_fluid_speed = 0;
     double smallest_cell = 0;
     /** phi at t = 0, for the largest change of phi since then. */
     dealii::TrilinosWrappers::MPI::Vector initial_solid_fraction;

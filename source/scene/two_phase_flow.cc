@@ -490,11 +490,10 @@ namespace dilatant
           return step_size * k.phi *
                  physics::contact_pressure_derivative(law, k.phi, k.phi_pl);
         };
-        // The solid pressure p_c + p_ss at the start of the step; p_ss only
-        // where there are grains.
+        // The solid pressure p_c + p_ss at the start of the step (the
+        // sources keep p_ss at 0 where there are no grains).
         const auto pressure = [&](const Packing &k) {
-          return physics::contact_pressure(law, k.phi, k.phi_pl) +
-                 (k.phi > law.shear_pressure_min_fraction ? k.p_ss : 0.);
+          return physics::contact_pressure(law, k.phi, k.phi_pl) + k.p_ss;
         };
         const Packing own = value(phi_cell);
         const double  p_c = pressure(own);
