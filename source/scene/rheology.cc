@@ -75,8 +75,9 @@ namespace dilatant
                         number(d.shear_pressure_min_fraction),
                         Patterns::Double(0., 1.),
                         "Guard: p_inf uses max(phi, this), so that it stays "
-                        "finite (and tiny) in clear fluid. Must be > 0. "
-                        "Units: none.");
+                        "finite (and tiny) in clear fluid; in cells with phi "
+                        "at most this p_ss is 0 (no grains, no shear-induced "
+                        "pressure). Must be > 0. Units: none.");
       prm.declare_entry("Mixture viscosity maximum packing",
                         number(d.mixture_max_packing), Patterns::Double(0., 1.),
                         "phi_max of nu_mix = nu_f (1 + 2.5 phi / (1 - "

@@ -50,7 +50,10 @@ namespace dilatant
       double contact_guard_distance = 5e-3;
       /** Guard: p_inf uses max(|phi_c/phi - 1|, this) ... */
       double shear_pressure_guard = 1e-2;
-      /** ... and max(phi, this) (no grains, no shear-induced pressure). */
+      /**
+       * ... and max(phi, this); at or below it a cell holds no grains and
+       * its p_ss is 0.
+       */
       double shear_pressure_min_fraction = 1e-3;
       /** Mixture viscosity: phi_max, and the floor of 1 - phi/phi_max. */
       double mixture_max_packing = 0.625;
