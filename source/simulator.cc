@@ -91,14 +91,18 @@ namespace dilatant
                   "dilatancy and the shear-induced pressure need 'Solid "
                   "pressure = contact pressure' and 'Transport solid "
                   "fraction = true'");
-    for (const auto &p : probes.points())
-      require_entry(p[0] >= 0 && p[0] <= geometry.tank_length && p[1] >= 0 &&
-                      p[1] <= geometry.tank_height,
-                    "Probes/Pore pressure points",
-                    prm.get(std::vector<std::string>{"Probes"}, "Pore pressure points"),
-                    "every point must lie in the tank [0, " +
-                      format_number(geometry.tank_length) + "] x [0, " +
-                      format_number(geometry.tank_height) + "] m");
+    for (const auto &[entry, list] :
+         {std::pair<const char *, const typename Probes<dim>::PointList *>{
+            "Pore pressure points", &probes.pressure_probes()},
+          {"Solid velocity points", &probes.velocity_probes()}})
+      for (const auto &p : list->points)
+        require_entry(p[0] >= 0 && p[0] <= geometry.tank_length && p[1] >= 0 &&
+                        p[1] <= geometry.tank_height,
+                      std::string("Probes/") + entry,
+                      prm.get(std::vector<std::string>{"Probes"}, entry),
+                      "every point must lie in the tank [0, " +
+                        format_number(geometry.tank_length) + "] x [0, " +
+                        format_number(geometry.tank_height) + "] m");
 
     std::ostringstream prm_text, json_text;
     prm.print_parameters(prm_text, ParameterHandler::PRM);
@@ -528,6 +532,8 @@ namespace dilatant
 
     const std::vector<double> probe_pressures =
       probes.pore_pressure(flow_system.get_dof_handler(), flow_fields);
+    const std::vector<double> probe_velocities =
+      probes.solid_velocity(flow_system.get_dof_handler(), flow_fields);
 
     ReferenceErrors errors;
     if (reference_solution.enabled())
@@ -572,7 +578,10 @@ namespace dilatant
     statistics.add("Max solid speed (m/s)", speeds.solid);
     statistics.add("Max fluid speed (m/s)", speeds.fluid);
     for (unsigned int i = 0; i < probe_pressures.size(); ++i)
-      statistics.add(probes.column(i), probe_pressures[i]);
+      statistics.add(probes.pressure_column(i), probe_pressures[i]);
+    for (unsigned int i = 0; i < probe_velocities.size(); ++i)
+      statistics.add(probes.velocity_column(i / dim, i % dim),
+                     probe_velocities[i]);
     if (granular.dilatancy)
       {
         statistics.add("Smallest phi_pl", step > 0 ? granular_sources.min_plastic_fraction :
@@ -639,12 +648,21 @@ namespace dilatant
           << std::defaultfloat;
     if (two_phase_flow.transport && step > 0)
       log << std::setprecision(6) << std::endl;
-    if (!probe_pressures.empty())
+    if (!probe_pressures.empty() || !probe_velocities.empty())
       {
         log << "      probes:" << std::scientific << std::setprecision(4);
+        const auto &pressure_names = probes.pressure_probes().names;
         for (unsigned int i = 0; i < probe_pressures.size(); ++i)
           log << (i > 0 ? "," : "") << " p = " << probe_pressures[i]
-              << " Pa at " << probes.location(i);
+              << " Pa at " << pressure_names[i];
+        const auto &velocity_names = probes.velocity_probes().names;
+        for (unsigned int i = 0; i < velocity_names.size(); ++i)
+          {
+            log << (i > 0 || !probe_pressures.empty() ? "," : "") << " u_s = (";
+            for (unsigned int d = 0; d < dim; ++d)
+              log << (d > 0 ? ", " : "") << probe_velocities[i * dim + d];
+            log << ") m/s at " << velocity_names[i];
+          }
         log << std::defaultfloat << std::endl;
       }
     if ((granular.dilatancy || granular.shear_induced_pressure) && step > 0)

@@ -194,6 +194,8 @@ namespace dilatant
     std::vector<double>                  q(dofs_per_cell);
     std::vector<Tensor<1, dim>>          grad_q(dofs_per_cell);
     std::vector<double>                  newton_projection(dofs_per_cell);
+    // int 2 (d eta_s/d p_s) S^k : S(v_i) over the cell.
+    std::vector<double>                  pressure_weight(dofs_per_cell);
     std::vector<Tensor<2, dim>>          grad_v_s(dofs_per_cell),
       grad_v_f(dofs_per_cell);
 
@@ -204,6 +206,7 @@ namespace dilatant
           model.evaluate(cell, fe_values.get_quadrature_points(), c);
           cell_matrix = 0;
           cell_rhs    = 0;
+          std::fill(pressure_weight.begin(), pressure_weight.end(), 0.);
           cell_preconditioner = 0;
           const double h = cell->diameter() / std::sqrt(double(dim));
 
@@ -242,7 +245,10 @@ namespace dilatant
                   const SymmetricTensor<2, dim> &e_k = c.solid_strain_rate[k];
                   const double tr_k = trace(e_k);
                   const double norm = physics::deviatoric_square(e_k);
-                  if (norm > 0 && c.solid_viscosity_slope[k] != 0)
+                  const double pressure_slope =
+                    c.contact ? c.solid_viscosity_pressure_slope[k] : 0.;
+                  if (norm > 0 &&
+                      (c.solid_viscosity_slope[k] != 0 || pressure_slope != 0))
                     {
                       tangent = 2 * c.solid_viscosity_slope[k] / norm;
                       for (unsigned int i = 0; i < dofs_per_cell; ++i)
@@ -250,6 +256,8 @@ namespace dilatant
                           newton_projection[i] = e_k * e_s[i] - tr_k * div_s[i] / 3;
                           cell_rhs(i) += 2 * c.solid_viscosity_slope[k] *
                                          newton_projection[i] * JxW;
+                          pressure_weight[i] +=
+                            2 * pressure_slope * newton_projection[i] * JxW;
                         }
                     }
                 }
@@ -365,8 +373,13 @@ namespace dilatant
                 {
                   cell_rhs(i) +=
                     p_start * solid_flux[i] - non_flux_part[i] * g_start;
+                  // Newton: the viscosity's dependence on p_s of the
+                  // iterate (zero unless viscosity_tangent).
+                  cell_rhs(i) +=
+                    pressure_weight[i] * c.solid_pressure_iterate_change;
                   const double row =
-                    zeta_K * (solid_flux[i] + non_flux_part[i] * g_own);
+                    zeta_K * (solid_flux[i] + non_flux_part[i] * g_own -
+                              pressure_weight[i]);
                   if (row != 0)
                     for (unsigned int j = 0; j < dofs_per_cell; ++j)
                       cell_matrix(i, j) += row * solid_flux[j];

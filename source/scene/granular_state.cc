@@ -129,13 +129,17 @@ namespace dilatant
             physics::contact_pressure(law, phi_K, phi_pl) + shear_pressure(i);
           const double I =
             physics::viscous_number(law, fluid_dynamic_viscosity, shear_rate, p_s);
+          // Below the network fraction both fields only move with the
+          // grains (see 'Granular network solid fraction').
+          const bool network = phi_K > law.network_solid_fraction;
           if (dilatancy)
             {
               const double delta = physics::dilatancy_coefficient(
                 law, phi_K, physics::equilibrium_solid_fraction(law, I));
-              next_pl[i] = physics::evolved_plastic_fraction(phi_pl, delta,
-                                                             shear_rate, dt);
-              if (phi_K > law.shear_pressure_min_fraction)
+              next_pl[i] = network ? physics::evolved_plastic_fraction(
+                                       phi_pl, delta, shear_rate, dt) :
+                                     phi_pl;
+              if (network)
                 {
                   report.max_plastic_rate =
                     std::max(report.max_plastic_rate, std::abs(delta) * shear_rate);
@@ -149,8 +153,7 @@ namespace dilatant
             {
               const double p_inf = physics::stationary_shear_pressure(
                 law, fluid_dynamic_viscosity, shear_rate, phi_K);
-              // No grains, no shear-induced pressure.
-              next_ss[i] = phi_K > law.shear_pressure_min_fraction ?
+              next_ss[i] = network ?
                              physics::relaxed_shear_pressure(law,
                                                              shear_pressure(i),
                                                              p_inf,

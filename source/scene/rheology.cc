@@ -71,13 +71,18 @@ namespace dilatant
                         number(d.shear_pressure_guard), Patterns::Double(0., 1.),
                         "Guard: p_inf = rho_f nu_f |S| / max(|phi_c/phi - 1|, "
                         "this)^2. Must be > 0. Units: none.");
-      prm.declare_entry("Shear-induced pressure solid fraction floor",
-                        number(d.shear_pressure_min_fraction),
+      prm.declare_entry("Granular network solid fraction",
+                        number(d.network_solid_fraction),
                         Patterns::Double(0., 1.),
-                        "Guard: p_inf uses max(phi, this), so that it stays "
-                        "finite (and tiny) in clear fluid; in cells with phi "
-                        "at most this p_ss is 0 (no grains, no shear-induced "
-                        "pressure). Must be > 0. Units: none.");
+                        "Dilatancy and the shear-induced pressure are laws of "
+                        "a sheared packing: in cells with phi at most this "
+                        "the grains form no network, p_ss is 0 and phi_pl does "
+                        "not change (it only moves with the grains). A nearly "
+                        "empty cell above a packing must not carry the "
+                        "packing's p_ss: the drag that holds its grains "
+                        "vanishes like phi^2, the push of grad p_ss does not. "
+                        "Also the guard of p_inf: it uses max(phi, this). "
+                        "Must be > 0. Units: none.");
       prm.declare_entry("Mixture viscosity maximum packing",
                         number(d.mixture_max_packing), Patterns::Double(0., 1.),
                         "phi_max of nu_mix = nu_f (1 + 2.5 phi / (1 - "
@@ -115,8 +120,8 @@ namespace dilatant
       law.contact_guard_distance =
         prm.get_double("Contact pressure guard distance");
       law.shear_pressure_guard = prm.get_double("Shear-induced pressure guard");
-      law.shear_pressure_min_fraction =
-        prm.get_double("Shear-induced pressure solid fraction floor");
+      law.network_solid_fraction =
+        prm.get_double("Granular network solid fraction");
       law.mixture_max_packing = prm.get_double("Mixture viscosity maximum packing");
       law.mixture_guard       = prm.get_double("Mixture viscosity guard");
 
@@ -128,8 +133,7 @@ namespace dilatant
             {"Viscous number pressure floor", law.pressure_floor},
             {"Contact pressure guard distance", law.contact_guard_distance},
             {"Shear-induced pressure guard", law.shear_pressure_guard},
-            {"Shear-induced pressure solid fraction floor",
-             law.shear_pressure_min_fraction},
+            {"Granular network solid fraction", law.network_solid_fraction},
             {"Mixture viscosity guard", law.mixture_guard}})
         require_entry(value > 0, path + entry, prm.get(entry), "it must be > 0");
       require_entry(law.critical_solid_fraction < law.random_close_packing,

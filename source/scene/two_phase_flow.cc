@@ -372,10 +372,10 @@ namespace dilatant
                   trace(strain_rate[q]) * flow_values_gradients.JxW(q);
                 volume += flow_values_gradients.JxW(q);
               }
-            solid_pressure =
-              std::max(c.contact_pressure_start -
-                         c.contact_bulk_viscosity * mean_divergence / volume,
-                       0.);
+            c.solid_pressure_iterate_change =
+              -c.contact_bulk_viscosity * mean_divergence / volume;
+            solid_pressure = std::max(
+              c.contact_pressure_start + c.solid_pressure_iterate_change, 0.);
           }
         for (unsigned int q = 0; q < points.size(); ++q)
           {
@@ -400,6 +400,9 @@ namespace dilatant
                       law, I, friction, nu, shear_rate);
                     c.solid_viscosity_slope[q] = rho_s * nu * r;
                     c.solid_strain_rate[q]     = strain_rate[q];
+                    c.solid_viscosity_pressure_slope[q] =
+                      physics::frictional_viscosity_pressure_derivative(
+                        law, I, friction, nu, solid_pressure, shear_rate);
                   }
               }
             else
@@ -491,7 +494,7 @@ namespace dilatant
                  physics::contact_pressure_derivative(law, k.phi, k.phi_pl);
         };
         // The solid pressure p_c + p_ss at the start of the step (the
-        // sources keep p_ss at 0 where there are no grains).
+        // sources keep p_ss at 0 where the grains form no network).
         const auto pressure = [&](const Packing &k) {
           return physics::contact_pressure(law, k.phi, k.phi_pl) + k.p_ss;
         };

@@ -82,8 +82,8 @@ main()
 
   // p_inf = eta_f |S| / max(|0.57/phi - 1|, 0.01)^2, |S| = 1:
   //   phi 0.5: 1.212e-2 / 0.14^2 = 0.618367 Pa;  phi 0.57 (guard): 121.2 Pa;
-  //   phi 0.6: 1.212e-2 / 0.05^2 = 4.848 Pa;  phi 0 (phi floored at 1e-3):
-  //   1.212e-2 / 569^2 = 3.74351e-8 Pa.
+  //   phi 0.6: 1.212e-2 / 0.05^2 = 4.848 Pa;  phi 0 (phi floored at the
+  //   network fraction 0.3): 1.212e-2 / 0.9^2 = 0.014963 Pa.
   for (const double phi : {0.5, 0.57, 0.6, 0.})
     std::cout << "p_inf, phi " << phi << ": "
               << stationary_shear_pressure(r, eta_f, 1, phi) << " Pa\n";
@@ -106,6 +106,38 @@ main()
             << frictional_viscosity_log_slope(r, 0.004, 0.595, 1, 1e-6)
             << ", at the cap: "
             << frictional_viscosity_log_slope(r, 0.004, 0.595, 1e5, 1) << '\n';
+
+  // Newton derivative in p_s, d eta_s/d p_s = (mu - I mu') / sqrt(|S|^2 +
+  // lambda^2): at I = I_0, |S| = 1, p_s = 10 Pa: 0.595 - 0.004 * 21.25 =
+  // 0.51 s; below the I_v pressure floor (p_s = 0.2 Pa) I does not depend
+  // on p_s: mu = 0.595 s; p_s = 0 (clamped) and at the cap: 0. And against
+  // a central difference of rho_s nu_s(p_s) at |S| = 0.05, p_s = 10 Pa
+  // (I = eta_f 0.05 / 10 = 6.06e-5, mu = 0.430074, I mu' = 6.06e-5 * 0.34
+  // * 0.004 / 0.0040606^2 = 4.998e-3): both (0.430074 - 0.004998) / 0.05 =
+  // 8.50151 s.
+  std::cout << "Pressure derivative, p 10: "
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 10, 1)
+            << ", p 0.2: "
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 0.2, 1)
+            << ", p 0: "
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 0, 1)
+            << ", at the cap: "
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1e5, 10, 1)
+            << '\n';
+  {
+    const double rho_s = 2500, S = 0.05, p = 10, dp = 1e-4;
+    const auto   eta   = [&](const double q) {
+      const double I = viscous_number(r, eta_f, S, q);
+      return rho_s * solid_kinematic_viscosity(r, friction_coefficient(r, I), q, S, rho_s);
+    };
+    const double I = viscous_number(r, eta_f, S, p);
+    const double mu = friction_coefficient(r, I);
+    std::cout << "Pressure derivative at |S| 0.05: "
+              << frictional_viscosity_pressure_derivative(
+                   r, I, mu, solid_kinematic_viscosity(r, mu, p, S, rho_s), p, S)
+              << ", central difference: " << (eta(p + dp) - eta(p - dp)) / (2 * dp)
+              << '\n';
+  }
 
   // |S| = sqrt(2 S:S), S the 3-D deviator of e: simple shear u = (2 y, 0)
   // (e_xy = 1): 2 = gamma; plane compaction e_yy = -1: S:S = 1 - 1/3,

@@ -44,6 +44,7 @@ namespace dilatant
       fluid_advection.resize(n_points);
       solid_viscosity_slope.resize(n_points);
       solid_strain_rate.resize(n_points);
+      solid_viscosity_pressure_slope.resize(n_points);
     }
 
     /** phi (volume fraction; it may jump between cells). */
@@ -85,6 +86,18 @@ namespace dilatant
     bool                                         viscosity_tangent = false;
     std::vector<double>                          solid_viscosity_slope;
     std::vector<dealii::SymmetricTensor<2, dim>> solid_strain_rate;
+    /**
+     * With viscosity_tangent and contact, the viscosity also depends on the
+     * iterate through the cell's solid pressure p_s = contact_pressure_start
+     * - contact_bulk_viscosity * mean div u_s (below); Newton then also gets
+     *   -int 2 (d eta_s/d p_s) (S^k : S(v)) contact_bulk_viscosity mean div u
+     * on the left and the same with u^k on the right.
+     * solid_viscosity_pressure_slope holds d eta_s / d p_s (s), 0 where p_s
+     * is clamped at 0 or eta_s at its cap.
+     */
+    std::vector<double> solid_viscosity_pressure_slope;
+    /** -contact_bulk_viscosity * mean div u^k_s of the iterate (Pa). */
+    double solid_pressure_iterate_change = 0;
 
     /**
      * The contact pressure of the grains, one value per cell (phi is

@@ -12,48 +12,71 @@
 namespace dilatant
 {
   /**
-   * Point probes of the excess pore pressure, e.g. the basal pressure
-   * sensors of an experiment: subsection "Probes". Each probe becomes a
-   * column of the statistics.
+   * Point probes, subsection "Probes": the excess pore pressure (e.g. the
+   * basal pressure sensors of an experiment) and the solid velocity (e.g.
+   * the surface velocity of a layer). Each value becomes a column of the
+   * statistics.
    */
   template <int dim>
   class Probes
   {
   public:
+    /** One list of probe points of one field. */
+    struct PointList
+    {
+      std::vector<dealii::Point<dim>> points;
+      /** Each point as written in the entry, e.g. "(0.02, 0)". */
+      std::vector<std::string> names;
+    };
+
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
     void
     parse_parameters(dealii::ParameterHandler &prm);
 
-    const std::vector<dealii::Point<dim>> &
-    points() const
+    const PointList &
+    pressure_probes() const
     {
-      return pressure_points;
+      return pressure;
     }
 
-    /** Where probe @p i is, as written in the entry, e.g. "(0.02, 0)". */
-    const std::string &
-    location(const unsigned int i) const
+    const PointList &
+    velocity_probes() const
     {
-      return names[i];
+      return velocity;
     }
 
-    /** Column name of probe @p i, e.g. "Pore pressure at (0.02, 0) (Pa)". */
+    /** Column name of pressure probe @p i: "Pore pressure at (x, y) (Pa)". */
     std::string
-    column(const unsigned int i) const;
+    pressure_column(const unsigned int i) const;
+
+    /**
+     * Column name of component @p d of solid velocity probe @p i:
+     * "Solid velocity x at (x, y) (m/s)".
+     */
+    std::string
+    velocity_column(const unsigned int i, const unsigned int d) const;
 
     /**
      * The pore pressure (component 2 dim of the ghosted @p solution) at
-     * every probe, the same on all ranks.
+     * every pressure probe, the same on all ranks.
      */
     std::vector<double>
     pore_pressure(const dealii::DoFHandler<dim>             &dof_handler,
                   const dealii::TrilinosWrappers::MPI::Vector &solution) const;
 
+    /**
+     * The solid velocity (components 0 ... dim-1) at every velocity probe,
+     * component by component (dim values per probe), the same on all ranks.
+     */
+    std::vector<double>
+    solid_velocity(const dealii::DoFHandler<dim>             &dof_handler,
+                   const dealii::TrilinosWrappers::MPI::Vector &solution) const;
+
   private:
-    std::vector<dealii::Point<dim>> pressure_points;
-    std::vector<std::string>        names;
+    PointList pressure;
+    PointList velocity;
   };
 } // namespace dilatant
 

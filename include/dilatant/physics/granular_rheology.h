@@ -51,10 +51,10 @@ namespace dilatant
       /** Guard: p_inf uses max(|phi_c/phi - 1|, this) ... */
       double shear_pressure_guard = 1e-2;
       /**
-       * ... and max(phi, this); at or below it a cell holds no grains and
-       * its p_ss is 0.
+       * ... and max(phi, this). At or below this solid fraction the grains
+       * form no sheared network: p_ss is 0 and phi_pl does not evolve.
        */
-      double shear_pressure_min_fraction = 1e-3;
+      double network_solid_fraction = 0.3;
       /** Mixture viscosity: phi_max, and the floor of 1 - phi/phi_max. */
       double mixture_max_packing = 0.625;
       double mixture_guard       = 1e-2;
@@ -189,6 +189,33 @@ namespace dilatant
              shear_rate * shear_rate / (shear_rate * shear_rate + lambda * lambda);
     }
 
+    /**
+     * d eta_s / d p_s (s) of the frictional viscosity eta_s = rho_s nu_s at
+     * fixed |S|, for its Newton linearisation in the solid pressure:
+     *   (mu - I_v mu'(I_v)) / sqrt(|S|^2 + lambda_r^2),
+     * without the I_v term where p_s is below the viscous-number floor (I_v
+     * does not depend on p_s there); 0 where p_s <= 0 (clamped) or nu_s is
+     * at its cap.
+     */
+    inline double
+    frictional_viscosity_pressure_derivative(const GranularRheology &r,
+                                             const double            viscous_number,
+                                             const double            friction,
+                                             const double            kinematic_viscosity,
+                                             const double            solid_pressure,
+                                             const double            shear_rate)
+    {
+      if (kinematic_viscosity >= r.max_solid_viscosity || solid_pressure <= 0)
+        return 0;
+      const double slope = r.friction_increment * r.reference_viscous_number /
+                           std::pow(r.reference_viscous_number + viscous_number, 2);
+      const double lambda = r.shear_rate_regularization;
+      const double d_stress =
+        solid_pressure > r.pressure_floor ? friction - viscous_number * slope :
+                                            friction;
+      return d_stress / std::sqrt(shear_rate * shear_rate + lambda * lambda);
+    }
+
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
     inline double
     equilibrium_solid_fraction(const GranularRheology &r, const double viscous_number)
@@ -211,7 +238,7 @@ namespace dilatant
      * Stationary shear-induced pressure p_inf = rho_f nu_f |S| (phi_c/phi -
      * 1)^-2 (Pa), the inverse of phi_inf(I_v); the distance |phi_c/phi - 1|
      * is floored at the guard (p_inf at most rho_f nu_f |S| / guard^2), and
-     * phi at shear_pressure_min_fraction.
+     * phi at network_solid_fraction.
      */
     inline double
     stationary_shear_pressure(const GranularRheology &r,
@@ -221,7 +248,7 @@ namespace dilatant
     {
       const double distance =
         std::max(std::abs(r.critical_solid_fraction /
-                            std::max(phi, r.shear_pressure_min_fraction) -
+                            std::max(phi, r.network_solid_fraction) -
                           1),
                  r.shear_pressure_guard);
       return fluid_dynamic_viscosity * shear_rate / (distance * distance);
