@@ -64,6 +64,16 @@ namespace dilatant
                         "Turbulent coefficient beta_E of Engelund's law "
                         "(1.8 smooth spheres ... 3.6 angular grains). Units: "
                         "none.");
+      prm.declare_entry("Stokes drag floor",
+                        "true",
+                        Patterns::Bool(),
+                        "Whether the drag coefficient is at least the Stokes "
+                        "drag of isolated grains, 18 phi rho_f nu_f / d^2. "
+                        "Engelund's law is a packed-bed law: its laminar term "
+                        "falls like phi^3 and lets the grains of a dilute "
+                        "cell settle orders of magnitude too fast. The floor "
+                        "binds only below phi = sqrt(18 / alpha_E), 0.152 "
+                        "for alpha_E = 780.");
     }
     prm.leave_subsection();
 
@@ -206,6 +216,7 @@ namespace dilatant
     prm.enter_subsection("Drag");
     drag.alpha = prm.get_double("Engelund alpha");
     drag.beta  = prm.get_double("Engelund beta");
+    drag.stokes_floor = prm.get_bool("Stokes drag floor");
     prm.leave_subsection();
 
     prm.enter_subsection("Two-phase flow");
@@ -413,7 +424,7 @@ namespace dilatant
 
             const double relative_speed = (u_f[q] - u_s[q]).norm();
             c.drag[q] =
-              physics::engelund_drag_coefficient(
+              physics::interphase_drag_coefficient(
                 flow.drag, phi_q, relative_speed, rho_f, nu_f) +
               physics::masking_drag_coefficient(flow.clear_fluid, phi_q);
 

@@ -31,6 +31,21 @@ main()
             << "Engelund drag, phi 0.3, |u_r| 0:    "
             << engelund_drag_coefficient(rondon, 0.3, 0, 1010, 1.2e-5) << '\n';
 
+  // The model's drag with the Stokes floor 18 phi rho_f nu_f / d^2: at
+  // phi 0.6 Engelund binds (4.033536e7); at phi 0.01 Engelund's laminar
+  // term is 780e-6 * 1.212e-2 / 5.0625e-8 = 186.74, the floor 0.18 *
+  // 1.212e-2 / 5.0625e-8 = 43093.3; 0 in clear fluid; without the floor
+  // 186.74 again.
+  EngelundDrag no_floor = rondon;
+  no_floor.stokes_floor = false;
+  std::cout << "Drag with Stokes floor, phi 0.6: "
+            << interphase_drag_coefficient(rondon, 0.6, 0, 1010, 1.2e-5)
+            << ", phi 0.01: "
+            << interphase_drag_coefficient(rondon, 0.01, 0, 1010, 1.2e-5)
+            << ", phi 0: " << interphase_drag_coefficient(rondon, 0, 0, 1010, 1.2e-5)
+            << "; without, phi 0.01: "
+            << interphase_drag_coefficient(no_floor, 0.01, 0, 1010, 1.2e-5) << '\n';
+
   // Clear-fluid regularisation with phi_res = phi_min = 1e-3, beta_m = 1e6:
   //   inertial fraction max(phi, 1e-3): 1e-3 at phi 0, 1e-3 at 5e-4, 0.5 at 0.5
   //   masking drag 1e6 (1 - phi/1e-3)^+: 1e6 at 0, 5e5 at 5e-4, 0 at 1e-3, 0 at 0.5
