@@ -1,62 +1,137 @@
 #!/usr/bin/python3
-"""Early times of the submerged avalanche with dilatancy
-(prm/verification/inclined_plane_avalanche.prm) for several initial
-packings: runs the scene for each initial plastic fraction phi_pl,0 (the
-layer settled normal to the bed at that phi_pl) to 'End time', and plots the
-surface velocity (largest |u_s|) and the basal excess pore pressure.
-  scripts/plot_inclined_plane_avalanche.py [build/dilatant] [end time] [png]
+"""The submerged avalanche with dilatancy
+(prm/verification/inclined_plane_avalanche.prm) for five initial packings
+phi_o from 0.56 to 0.59: runs the scene for each initial plastic fraction
+phi_pl,0 (the layer settled normal to the bed at that phi_pl) to the end
+time, two runs at a time, and plots the surface velocity (solid velocity
+probe at y = 4.7 mm), the basal excess pore pressure and the final velocity
+profiles against the analytic steady mu(I_v) profile; prints a table.
+Runs are kept in the work directory and reused when they reached the end
+time (delete it to rerun).
+  scripts/plot_inclined_plane_avalanche.py [build/dilatant] [end time (s)]
+      [png] [work directory]
 """
+import concurrent.futures
+import math
 import os
 import subprocess
 import sys
-import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
-end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 0.2
+end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 300
 png = sys.argv[3] if len(sys.argv) > 3 else os.path.join(
     root, "doc", "verification", "inclined_plane_avalanche.png")
+work = sys.argv[4] if len(sys.argv) > 4 else os.path.join(
+    root, "build", "inclined_plane_avalanche_runs")
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
+plastic_fractions = (0.519, 0.537, 0.556, 0.566, 0.575)
 
-fig, (ax_u, ax_p) = plt.subplots(1, 2, figsize=(10, 4))
-print("| phi_pl,0 | phi_o | u_s at t_end (m/s) | basal p at t_end (Pa) | steps | step cuts |")
-print("|---|---|---|---|---|---|")
-with tempfile.TemporaryDirectory() as work:
-    for phi_pl in (0.52, 0.54, 0.555, 0.57):
-        out = os.path.join(work, "%g" % phi_pl)
-        prm = os.path.join(work, "%g.prm" % phi_pl)
-        with open(prm, "w") as f:
-            f.write("include %s\n" % scene)
-            f.write("set Output directory = %s\n" % out)
-            f.write("subsection Initial state\n  set Initial plastic solid fraction = %g\nend\n" % phi_pl)
-            f.write("subsection Time stepping\n  set End time = %g\nend\n" % end_time)
-            f.write("subsection Field output\n  set Time between field output = %g\nend\n" % end_time)
-        log = subprocess.run([exe, prm], check=True, capture_output=True, text=True).stdout
-        phi_o = [l for l in log.splitlines() if l.startswith("Lithostatic")][0].split("phi_o = ")[1].split()[0]
-        cuts = log.count("repeating it with")
-        s = read_statistics(os.path.join(out, "statistics"))
-        t = s["Time (s)"]
-        u = s["Max solid speed (m/s)"]
-        p = s["Pore pressure at (0.000175, 0) (Pa)"]
-        label = r"$\phi_{pl,0}$ = %g, $\phi_o$ = %s" % (phi_pl, phi_o)
-        ax_u.plot(t, 1e3 * u, label=label)
-        ax_p.plot(t, p, label=label)
-        print("| %g | %s | %.3e | %.3f | %d | %d |" % (phi_pl, phi_o, u[-1], p[-1], len(t) - 1, cuts))
+# The scene's values, for the steady profile: mu(I_v) = tan(theta) gives
+# I_v; phi = phi_inf(I_v) = phi_c / (1 + sqrt(I_v)) and the pore pressure
+# relaxed to 0; u(y) = u_surface (1 - (1 - y/h)^2) with
+# u_surface = I_v (rho_s - rho_f) g cos(theta) phi h^2 / (2 rho_f nu_f),
+# h from the solid volume of the run (int phi dy = phi h).
+mu_s, dmu, I0, phi_c = 0.425, 0.34, 0.004, 0.585
+theta = math.radians(25)
+rho_s, rho_f, nu_f, g = 2500.0, 1041.0, 9.22e-5, 9.81
+tank_length = 0.00035
+tan = math.tan(theta)
+I_steady = I0 * (tan - mu_s) / (mu_s + dmu - tan)
+phi_steady = phi_c / (1 + math.sqrt(I_steady))
+
+
+def steady_profile(solid_volume):
+    h = solid_volume / tank_length / phi_steady
+    u = I_steady * (rho_s - rho_f) * g * math.cos(theta) * phi_steady * h * h / (
+        2 * rho_f * nu_f)
+    return h, u
+
+
+def run(phi_pl):
+    out = os.path.join(work, "%g" % phi_pl)
+    statistics = os.path.join(out, "statistics")
+    log_file = os.path.join(work, "%g.log" % phi_pl)
+    if os.path.exists(statistics) and os.path.exists(log_file):
+        s = read_statistics(statistics)
+        if len(s["Time (s)"]) and s["Time (s)"][-1] >= end_time * (1 - 1e-12):
+            return phi_pl
+    prm = os.path.join(work, "%g.prm" % phi_pl)
+    with open(prm, "w") as f:
+        f.write("include %s\n" % scene)
+        f.write("set Output directory = %s\n" % out)
+        f.write("subsection Initial state\n  set Initial plastic solid fraction = %g\nend\n"
+                % phi_pl)
+        f.write("subsection Two-phase flow\n  set Maximum nonlinear iterations = 25\nend\n")
+        # Steps of up to 0.05 s; a failed Newton solve is cut (up to 8
+        # halvings) and the step grows back by 1.2 per step.
+        f.write("subsection Time stepping\n  set End time = %g\n  set Time step = 0.05\n"
+                "  set Maximum step cuts = 8\nend\n" % end_time)
+        f.write("subsection Field output\n  set Time between field output = %g\nend\n"
+                % end_time)
+    with open(log_file, "w") as log:
+        subprocess.run([exe, prm], check=True, stdout=log, stderr=subprocess.STDOUT)
+    return phi_pl
+
+
+os.makedirs(work, exist_ok=True)
+with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+    list(pool.map(run, plastic_fractions))
+
+fig, (ax_u, ax_p, ax_y) = plt.subplots(1, 3, figsize=(15, 4.5))
+print("I_v = %.4g, phi_inf = %.4f in steady flow" % (I_steady, phi_steady))
+print("| phi_pl,0 | phi_o | u_s(4.7 mm) at 1 s (m/s) | smallest basal p (Pa) | "
+      "u_s(4.7 mm) at t_end (m/s) | basal p at t_end (Pa) | mean phi at t_end | "
+      "steady u_surface (m/s) | steps | step cuts |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for phi_pl in plastic_fractions:
+    out = os.path.join(work, "%g" % phi_pl)
+    log = open(os.path.join(work, "%g.log" % phi_pl)).read()
+    phi_o = [l for l in log.splitlines() if l.startswith("Lithostatic")][0].split(
+        "phi_o = ")[1].split()[0]
+    cuts = log.count("repeating it with")
+    s = read_statistics(os.path.join(out, "statistics"))
+    t = s["Time (s)"]
+    u = s["Solid velocity x at (0.000175, 0.0047) (m/s)"]
+    p = s["Pore pressure at (0.000175, 0) (Pa)"]
+    rows = np.loadtxt(os.path.join(out, "solid_fraction_rows.txt"))
+    y, phi_rows, u_rows = rows[:, 0], rows[:, 1], rows[:, 5]
+    layer = phi_rows > 0.3
+    solid_volume = np.sum(phi_rows * np.gradient(y)) * tank_length
+    h, u_steady = steady_profile(solid_volume)
+    label = r"$\phi_o$ = %s" % phi_o
+    line, = ax_u.plot(t, 1e3 * u, label=label)
+    ax_p.plot(t, p, color=line.get_color(), label=label)
+    ax_y.plot(1e3 * u_rows[layer], 1e3 * y[layer], "o", ms=3, color=line.get_color(),
+              label=label + ", t = %g s" % t[-1])
+    yy = np.linspace(0, h, 50)
+    ax_y.plot(1e3 * u_steady * (1 - (1 - yy / h) ** 2), 1e3 * yy, "-", lw=0.8,
+              color=line.get_color())
+    at_1s = np.interp(1.0, t, u)
+    print("| %g | %s | %.3e | %.3f | %.3e | %.3f | %.4f | %.3e | %d | %d |"
+          % (phi_pl, phi_o, at_1s, p.min(), u[-1], p[-1], np.mean(phi_rows[layer]),
+             u_steady, len(t) - 1, cuts))
+ax_u.set_yscale("log")
 ax_u.set_xlabel("time (s)")
-ax_u.set_ylabel("surface velocity, max |u_s| (mm/s)")
+ax_u.set_ylabel("surface velocity u_s at y = 4.7 mm (mm/s)")
 ax_u.legend(fontsize=8)
 ax_p.axhline(0, color="gray", lw=0.5)
 ax_p.set_xlabel("time (s)")
 ax_p.set_ylabel("basal excess pore pressure (Pa)")
-fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585): early times")
+ax_y.set_xlabel("u_s per row of cells at the end (mm/s)")
+ax_y.set_ylabel("y (mm)")
+ax_y.set_title(r"lines: steady $\mu(I_v)$ profile, $\phi = \phi_\infty$, p = 0", fontsize=9)
+ax_y.legend(fontsize=7)
+fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five initial packings")
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)

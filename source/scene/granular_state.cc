@@ -126,7 +126,8 @@ namespace dilatant
           const double phi_K  = std::max(double(phi[i]), 0.);
           const double phi_pl = plastic_fraction(i);
           const double p_s =
-            physics::contact_pressure(law, phi_K, phi_pl) + shear_pressure(i);
+            physics::contact_pressure(law, phi_K, phi_pl) +
+            physics::network_weight(law, phi_K) * shear_pressure(i);
           const double I =
             physics::viscous_number(law, fluid_dynamic_viscosity, shear_rate, p_s);
           // Below the network fraction both fields only move with the
@@ -137,9 +138,11 @@ namespace dilatant
               const double delta = physics::dilatancy_coefficient(
                 law, phi_K, physics::equilibrium_solid_fraction(law, I));
               next_pl[i] = network ? physics::evolved_plastic_fraction(
-                                       phi_pl, delta, shear_rate, dt) :
+                                       law, phi_pl, delta, shear_rate, dt) :
                                      phi_pl;
-              if (network)
+              // The step limit counts cells whose phi_pl changes (not those
+              // held at the cap phi_rcp).
+              if (network && next_pl[i] < law.random_close_packing)
                 {
                   report.max_plastic_rate =
                     std::max(report.max_plastic_rate, std::abs(delta) * shear_rate);

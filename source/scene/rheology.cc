@@ -83,6 +83,14 @@ namespace dilatant
                         "vanishes like phi^2, the push of grad p_ss does not. "
                         "Also the guard of p_inf: it uses max(phi, this). "
                         "Must be > 0. Units: none.");
+      prm.declare_entry("Granular network transition width",
+                        number(d.network_transition_width),
+                        Patterns::Double(0., 1.),
+                        "Guard: p_ss enters the solid pressure with a weight "
+                        "rising linearly from 0 at the network fraction to 1 "
+                        "at the network fraction plus this, so that p_s has "
+                        "no jump where a cell crosses the network fraction. "
+                        "Must be > 0. Units: none.");
       prm.declare_entry("Mixture viscosity maximum packing",
                         number(d.mixture_max_packing), Patterns::Double(0., 1.),
                         "phi_max of nu_mix = nu_f (1 + 2.5 phi / (1 - "
@@ -122,6 +130,8 @@ namespace dilatant
       law.shear_pressure_guard = prm.get_double("Shear-induced pressure guard");
       law.network_solid_fraction =
         prm.get_double("Granular network solid fraction");
+      law.network_transition_width =
+        prm.get_double("Granular network transition width");
       law.mixture_max_packing = prm.get_double("Mixture viscosity maximum packing");
       law.mixture_guard       = prm.get_double("Mixture viscosity guard");
 
@@ -134,6 +144,7 @@ namespace dilatant
             {"Contact pressure guard distance", law.contact_guard_distance},
             {"Shear-induced pressure guard", law.shear_pressure_guard},
             {"Granular network solid fraction", law.network_solid_fraction},
+            {"Granular network transition width", law.network_transition_width},
             {"Mixture viscosity guard", law.mixture_guard}})
         require_entry(value > 0, path + entry, prm.get(entry), "it must be > 0");
       require_entry(law.critical_solid_fraction < law.random_close_packing,

@@ -504,10 +504,12 @@ namespace dilatant
           return step_size * k.phi *
                  physics::contact_pressure_derivative(law, k.phi, k.phi_pl);
         };
-        // The solid pressure p_c + p_ss at the start of the step (the
-        // sources keep p_ss at 0 where the grains form no network).
+        // The solid pressure p_c + w p_ss at the start of the step (w the
+        // network weight; the sources keep p_ss at 0 where the grains form
+        // no network).
         const auto pressure = [&](const Packing &k) {
-          return physics::contact_pressure(law, k.phi, k.phi_pl) + k.p_ss;
+          return physics::contact_pressure(law, k.phi, k.phi_pl) +
+                 physics::network_weight(law, k.phi) * k.p_ss;
         };
         const Packing own = value(phi_cell);
         const double  p_c = pressure(own);

@@ -94,7 +94,15 @@ main()
   std::cout << "p_ss after K2 |S| dt = 1: " << relaxed_shear_pressure(r, 0, 10, 2, 0.5)
             << " Pa\n"
             << "phi_pl after delta |S| dt = 0.4: "
-            << evolved_plastic_fraction(0.6, 0.4, 2, 0.5) << '\n';
+            << evolved_plastic_fraction(r, 0.6, 0.4, 2, 0.5) << '\n';
+  // Compaction (delta -0.4): 0.6 e^0.4 = 0.895 -> capped at phi_rcp 0.625.
+  std::cout << "phi_pl after delta |S| dt = -0.4: "
+            << evolved_plastic_fraction(r, 0.6, -0.4, 2, 0.5) << '\n';
+  // Network weight of p_ss, (phi - 0.3) / 0.1 in [0, 1]: phi 0.2: 0,
+  // 0.35: 0.5, 0.5: 1.
+  std::cout << "network weight, phi 0.2: " << network_weight(r, 0.2)
+            << ", 0.35: " << network_weight(r, 0.35)
+            << ", 0.5: " << network_weight(r, 0.5) << '\n';
 
   // Newton slope r = I mu'(I)/mu - |S|^2/(|S|^2 + lambda^2): at I = I_0 =
   // 0.004, mu = 0.425 + 0.34/2 = 0.595, mu' = 0.34 * 0.004 / 0.008^2 =

@@ -55,6 +55,12 @@ namespace dilatant
        * form no sheared network: p_ss is 0 and phi_pl does not evolve.
        */
       double network_solid_fraction = 0.3;
+      /**
+       * Guard: above the network fraction p_ss enters the solid pressure
+       * with a weight rising linearly from 0 to 1 over this width of phi,
+       * so that p_s has no jump where a cell crosses the network fraction.
+       */
+      double network_transition_width = 0.1;
       /** Mixture viscosity: phi_max, and the floor of 1 - phi/phi_max. */
       double mixture_max_packing = 0.625;
       double mixture_guard       = 1e-2;
@@ -216,6 +222,18 @@ namespace dilatant
       return d_stress / std::sqrt(shear_rate * shear_rate + lambda * lambda);
     }
 
+    /**
+     * Weight of p_ss in the solid pressure p_s = p_c + w p_ss: w = (phi -
+     * phi_n) / width clamped to [0, 1], phi_n the network fraction.
+     */
+    inline double
+    network_weight(const GranularRheology &r, const double phi)
+    {
+      return std::clamp((phi - r.network_solid_fraction) / r.network_transition_width,
+                        0.,
+                        1.);
+    }
+
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
     inline double
     equilibrium_solid_fraction(const GranularRheology &r, const double viscous_number)
@@ -271,15 +289,20 @@ namespace dilatant
 
     /**
      * Exact update of d phi_pl/dt = -phi_pl delta |S| over @p dt with delta
-     * and |S| frozen: phi_pl exp(-delta |S| dt).
+     * and |S| frozen: phi_pl exp(-delta |S| dt), at most phi_rcp (no packing
+     * has its onset of contacts above random close packing; a compacting
+     * cell that has lost its contacts, phi < phi_pl, would otherwise let
+     * phi_pl grow without bound).
      */
     inline double
-    evolved_plastic_fraction(const double plastic_fraction,
-                             const double dilatancy,
-                             const double shear_rate,
-                             const double dt)
+    evolved_plastic_fraction(const GranularRheology &r,
+                             const double            plastic_fraction,
+                             const double            dilatancy,
+                             const double            shear_rate,
+                             const double            dt)
     {
-      return plastic_fraction * std::exp(-dilatancy * shear_rate * dt);
+      return std::min(plastic_fraction * std::exp(-dilatancy * shear_rate * dt),
+                      r.random_close_packing);
     }
   } // namespace physics
 } // namespace dilatant

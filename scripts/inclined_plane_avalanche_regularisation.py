@@ -1,0 +1,40 @@
+#!/usr/bin/python3
+"""Sensitivity of the dense avalanche (prm/verification/
+inclined_plane_avalanche.prm, phi_pl,0 = 0.57) to the shear-rate
+regularisation lambda_r of the frictional viscosity: runs the scene to
+0.2 s at its 10 ms steps for several lambda_r and prints the surface
+velocity, the basal pore pressure, the number of steps, step cuts and
+Newton iterations.
+  scripts/inclined_plane_avalanche_regularisation.py [build/dilatant]
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from statistics_file import read_statistics
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
+scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
+
+print("| lambda_r (1/s) | u_s(4.7 mm) at 0.2 s (m/s) | basal p at 0.2 s (Pa) | steps | "
+      "step cuts | Newton iterations |")
+print("|---|---|---|---|---|---|")
+with tempfile.TemporaryDirectory() as work:
+    for regularisation in ("1e-6", "1e-5", "1e-4", "1e-3", "1e-2"):
+        out = os.path.join(work, regularisation)
+        prm = os.path.join(work, regularisation + ".prm")
+        with open(prm, "w") as f:
+            f.write("include %s\n" % scene)
+            f.write("set Output directory = %s\n" % out)
+            f.write("subsection Granular rheology\n  set Shear rate regularization = %s\nend\n"
+                    % regularisation)
+            f.write("subsection Time stepping\n  set End time = 0.2\nend\n")
+        log = subprocess.run([exe, prm], check=True, capture_output=True, text=True).stdout
+        s = read_statistics(os.path.join(out, "statistics"))
+        print("| %s | %.4e | %.4f | %d | %d | %d |"
+              % (regularisation, s["Solid velocity x at (0.000175, 0.0047) (m/s)"][-1],
+                 s["Pore pressure at (0.000175, 0) (Pa)"][-1], len(s["Time (s)"]) - 1,
+                 log.count("repeating it with"), int(sum(s["Nonlinear iterations"]))))
