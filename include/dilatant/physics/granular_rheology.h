@@ -154,6 +154,15 @@ namespace dilatant
                                    (r.reference_viscous_number + viscous_number);
     }
 
+    /** mu'(I_v) = dmu I_0 / (I_0 + I_v)^2. */
+    inline double
+    friction_coefficient_derivative(const GranularRheology &r,
+                                    const double            viscous_number)
+    {
+      return r.friction_increment * r.reference_viscous_number /
+             std::pow(r.reference_viscous_number + viscous_number, 2);
+    }
+
     /**
      * Frictional kinematic viscosity nu_s = mu p_s / (rho_s sqrt(|S|^2 +
      * lambda_r^2)), at most nu_s,max (m^2/s). The solid stress is
@@ -188,8 +197,7 @@ namespace dilatant
     {
       if (kinematic_viscosity >= r.max_solid_viscosity || friction <= 0)
         return 0;
-      const double slope = r.friction_increment * r.reference_viscous_number /
-                           std::pow(r.reference_viscous_number + viscous_number, 2);
+      const double slope = friction_coefficient_derivative(r, viscous_number);
       const double lambda = r.shear_rate_regularization;
       return viscous_number * slope / friction -
              shear_rate * shear_rate / (shear_rate * shear_rate + lambda * lambda);
@@ -213,8 +221,7 @@ namespace dilatant
     {
       if (kinematic_viscosity >= r.max_solid_viscosity || solid_pressure <= 0)
         return 0;
-      const double slope = r.friction_increment * r.reference_viscous_number /
-                           std::pow(r.reference_viscous_number + viscous_number, 2);
+      const double slope = friction_coefficient_derivative(r, viscous_number);
       const double lambda = r.shear_rate_regularization;
       const double d_stress =
         solid_pressure > r.pressure_floor ? friction - viscous_number * slope :

@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""Mesh and time-step sensitivity of the dense avalanche
+(prm/verification/inclined_plane_avalanche.prm at phi_pl,0 = 0.566, phi_o =
+0.585): runs it to the end time on 20, 40 (the scene's) and 80 rows of cells
+at steps of up to 0.01 s, and on 40 rows at steps of up to 0.05 and 0.0025
+s, and prints the surface velocity (probe at y = 4.7 mm) and the basal
+excess pore pressure at the end.
+  scripts/inclined_plane_avalanche_convergence.py [build/dilatant] [end time (s)]
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from statistics_file import read_statistics
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
+end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 5
+scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
+
+print("| rows | largest step (s) | u_s(4.7 mm) at %g s (m/s) | basal p at %g s (Pa) | "
+      "steps | step cuts |" % (end_time, end_time))
+print("|---|---|---|---|---|---|")
+with tempfile.TemporaryDirectory() as work:
+    for rows, step in ((20, 0.01), (40, 0.01), (80, 0.01), (40, 0.05), (40, 0.0025)):
+        name = "%d_%g" % (rows, step)
+        out = os.path.join(work, name)
+        prm = os.path.join(work, name + ".prm")
+        with open(prm, "w") as f:
+            f.write("include %s\n" % scene)
+            f.write("set Output directory = %s\n" % out)
+            f.write("subsection Geometry\n  set X repetitions = %d\n  set Y repetitions = %d\n"
+                    "  set Tank length = %.12g\n  set Column length = %.12g\nend\n"
+                    % (2, rows, 2 * 0.007 / rows, 2 * 0.007 / rows))
+            f.write("subsection Initial state\n  set Initial plastic solid fraction = 0.566\nend\n")
+            f.write("subsection Two-phase flow\n  set Maximum nonlinear iterations = 25\nend\n")
+            f.write("subsection Probes\n  set Pore pressure points = %.12g, 0\n"
+                    "  set Solid velocity points = %.12g, 0.0047\nend\n"
+                    % (0.007 / rows, 0.007 / rows))
+            f.write("subsection Time stepping\n  set End time = %g\n  set Time step = %g\n"
+                    "  set Maximum step cuts = 8\nend\n" % (end_time, step))
+            f.write("subsection Field output\n  set Time between field output = %g\nend\n"
+                    % end_time)
+        log = subprocess.run([exe, prm], check=True, capture_output=True, text=True).stdout
+        s = read_statistics(os.path.join(out, "statistics"))
+        u = [v for k, v in s.items() if k.startswith("Solid velocity x at")][0]
+        p = [v for k, v in s.items() if k.startswith("Pore pressure at")][0]
+        print("| %d | %g | %.4e | %.4f | %d | %d |"
+              % (rows, step, u[-1], p[-1], len(s["Time (s)"]) - 1,
+                 log.count("repeating it with")))
