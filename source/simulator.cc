@@ -200,7 +200,8 @@ namespace dilatant
   Simulator<dim>::solve_flow(const unsigned int step,
                              const double       time,
                              const double       step_size,
-                             const double       previous_step_size)
+                             const double       previous_step_size,
+                             const TrilinosWrappers::MPI::Vector *previous_pass)
   {
     const bool pin_pressure = !boundary_conditions.pressure_is_prescribed();
     flow_system.update_constraints(
@@ -229,6 +230,7 @@ namespace dilatant
     state.bdf = two_phase_flow.bdf_weights(step_size, previous_step_size, step);
     state.rheology         = &rheology.law;
     state.granular         = &granular;
+    state.previous_pass    = previous_pass;
 
     const bool block_preconditioner = flow_solver.needs_block_preconditioner();
     const std::vector<std::vector<bool>> constant_modes =
@@ -571,6 +573,9 @@ namespace dilatant
       }
     statistics.add("Nonlinear iterations",
                    static_cast<unsigned long long>(flow.nonlinear_iterations));
+    if (two_phase_flow.iterated_coupling)
+      statistics.add("Coupling passes",
+                     static_cast<unsigned long long>(flow.coupling_passes));
     statistics.add("Linear solver iterations",
                    static_cast<unsigned long long>(flow.linear_iterations));
     statistics.add("MUMPS factorizations",
@@ -634,6 +639,12 @@ namespace dilatant
             << "; max |u_s| = " << speeds.solid
             << " m/s, max |u_f| = " << speeds.fluid << " m/s"
             << std::defaultfloat << std::endl;
+        if (two_phase_flow.iterated_coupling && step > 0)
+          log << "      coupling: " << flow.coupling_passes
+              << " passes of flow and transport, last change of phi, phi_pl "
+              << "relative to the step's "
+              << std::scientific << std::setprecision(2) << flow.coupling_change
+              << std::defaultfloat << std::endl;
       }
     if (two_phase_flow.transport && step > 0)
       log << "      transport: Courant number " << std::setprecision(3)
@@ -816,10 +827,39 @@ namespace dilatant
           {
             try
               {
-                flow = solve_flow(step + 1, time + step_size, step_size,
-                                  previous_step_size);
-                if (two_phase_flow.transport)
+                // Passes of flow and transport: one, or until the state at
+                // the end of the step settles ('Coupling scheme').
+                const bool iterated = two_phase_flow.iterated_coupling;
+                TrilinosWrappers::MPI::Vector last_pass_flow;
+                TrilinosWrappers::MPI::Vector phi_last_pass, phi_pl_last_pass;
+                for (unsigned int pass = 1;; ++pass)
                   {
+                    const FlowStepReport pass_report =
+                      solve_flow(step + 1, time + step_size, step_size,
+                                 previous_step_size,
+                                 pass > 1 ? &last_pass_flow : nullptr);
+                    if (pass == 1)
+                      flow = pass_report;
+                    else
+                      {
+                        flow.nonlinear_iterations += pass_report.nonlinear_iterations;
+                        flow.linear_iterations += pass_report.linear_iterations;
+                        flow.factorizations += pass_report.factorizations;
+                      }
+                    flow.coupling_passes = pass;
+                    if (!two_phase_flow.transport)
+                      break;
+                    // The state this pass's flow used, for the next pass's
+                    // test; the transport starts again from the step's start.
+                    if (iterated)
+                      {
+                        phi_last_pass = transport_system.solid_fraction();
+                        if (granular.dilatancy)
+                          phi_pl_last_pass = granular.phi_pl;
+                        transport_system.set_solid_fraction(phi_at_start);
+                        granular.phi_pl = phi_pl_at_start;
+                        granular.p_ss   = p_ss_at_start;
+                      }
                     TrilinosWrappers::MPI::Vector new_flow =
                       flow_system.make_ghosted_vector();
                     new_flow  = flow_solution;
@@ -847,6 +887,46 @@ namespace dilatant
                       two_phase_flow.fluid_density *
                         two_phase_flow.fluid_kinematic_viscosity,
                       step_size);
+                    if (!iterated)
+                      break;
+                    if (pass > 1)
+                      {
+                        // The change of the end state between two passes,
+                        // relative to its change over the step.
+                        const auto largest_change =
+                          [](TrilinosWrappers::MPI::Vector difference,
+                             const TrilinosWrappers::MPI::Vector &other) {
+                            difference -= other;
+                            return difference.linfty_norm();
+                          };
+                        double change = largest_change(
+                          phi_last_pass, transport_system.solid_fraction());
+                        double increment = largest_change(
+                          phi_at_start, transport_system.solid_fraction());
+                        if (granular.dilatancy)
+                          {
+                            change = std::max(
+                              change,
+                              largest_change(phi_pl_last_pass, granular.phi_pl));
+                            increment = std::max(
+                              increment,
+                              largest_change(phi_pl_at_start, granular.phi_pl));
+                          }
+                        flow.coupling_change =
+                          change / std::max(increment, 1e-300);
+                        if (change <= two_phase_flow.coupling_tolerance * increment)
+                          break;
+                      }
+                    if (pass == two_phase_flow.max_coupling_iterations)
+                      throw std::runtime_error(
+                        "the coupling iterations of flow and transport at t = " +
+                        format_number(time + step_size) +
+                        " s did not converge in " + std::to_string(pass) +
+                        " passes (change of phi, phi_pl between the last "
+                        "two, relative to the step's " +
+                        format_number(flow.coupling_change) +
+                        "); see 'Two-phase flow/Maximum coupling iterations'.");
+                    last_pass_flow = new_flow;
                   }
                 break;
               }

@@ -69,6 +69,9 @@ namespace dilatant
       unsigned int linear_iterations    = 0;
       unsigned int factorizations       = 0;
       std::string  solver;
+      /** Flow and transport passes of the step, and the last change. */
+      unsigned int coupling_passes = 1;
+      double       coupling_change = 0;
     };
 
     /**
@@ -80,7 +83,8 @@ namespace dilatant
     solve_flow(const unsigned int step,
                const double       time,
                const double       step_size,
-               const double       previous_step_size);
+               const double       previous_step_size,
+               const dealii::TrilinosWrappers::MPI::Vector *previous_pass = nullptr);
 
     /**
      * Write phi per row of cells (same centre height): mean, smallest and

@@ -106,9 +106,41 @@ namespace dilatant
                         "it at the last iterate (from rest |S| grows only "
                         "by tan(theta)/mu_s per iteration, so it can take "
                         "hundreds of iterations); 'Newton' adds its "
-                        "derivative with respect to |S| (drag, convection "
-                        "and the contact pressure in the viscosity stay "
-                        "Picard). The convergence test is the same.");
+                        "derivatives with respect to |S| and to the "
+                        "end-of-step solid pressure (drag and convection "
+                        "stay Picard). The convergence test is the same.");
+      prm.declare_entry("Coupling scheme",
+                        "single pass",
+                        Patterns::Selection("single pass|iterated"),
+                        "How a step couples the flow and the transport of "
+                        "phi, phi_pl and p_ss. 'single pass': the flow with "
+                        "the closures of the state at the start of the step "
+                        "(the contact pressure linearised implicitly about "
+                        "it), then the transport with the new solid "
+                        "velocity. 'iterated': Picard passes, each flow with "
+                        "the closures of the state the last pass ended with "
+                        "(the contact pressure linearised about it) and a "
+                        "transport from the start of the step, until phi "
+                        "and phi_pl at the end of the step change by at "
+                        "most 'Coupling tolerance' times their change over "
+                        "the step between two passes: the "
+                        "closures, the contact pressure included, are then "
+                        "those of the end of the step (backward Euler). "
+                        "Needs 'Transport solid fraction = true'.");
+      prm.declare_entry("Coupling tolerance",
+                        "1e-3",
+                        Patterns::Double(0.),
+                        "'Coupling scheme = iterated': a step has converged "
+                        "when the largest change of phi and phi_pl of a cell "
+                        "between two passes is at most this times their "
+                        "largest change over the step. Must be > 0. Units: "
+                        "none.");
+      prm.declare_entry("Maximum coupling iterations",
+                        "10",
+                        Patterns::Integer(1),
+                        "'Coupling scheme = iterated': passes per step; a "
+                        "step that has not converged after them is cut "
+                        "like one whose flow solve fails.");
       prm.declare_entry("Inertia",
                         "off",
                         Patterns::Selection("off|BDF1|BDF2"),
@@ -246,6 +278,18 @@ namespace dilatant
       transport                = prm.get_bool("Transport solid fraction");
       max_nonlinear_iterations = prm.get_integer("Maximum nonlinear iterations");
       nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
+      iterated_coupling = prm.get("Coupling scheme") == "iterated";
+      coupling_tolerance      = prm.get_double("Coupling tolerance");
+      max_coupling_iterations = prm.get_integer("Maximum coupling iterations");
+      require_entry(!iterated_coupling || transport,
+                    "Two-phase flow/Coupling scheme",
+                    prm.get("Coupling scheme"),
+                    "an iterated coupling needs 'Transport solid fraction = "
+                    "true'");
+      require_entry(coupling_tolerance > 0,
+                    "Two-phase flow/Coupling tolerance",
+                    prm.get("Coupling tolerance"),
+                    "it must be > 0");
 
       prm.enter_subsection("Clear fluid");
       clear_fluid.residual_solid_fraction =
@@ -322,6 +366,7 @@ namespace dilatant
                                 quadrature,
                                 update_gradients | update_JxW_values)
         , strain_rate(quadrature.size())
+        , divergence(quadrature.size())
         , phi(quadrature.size())
         , u_s(quadrature.size())
         , u_f(quadrature.size())
@@ -511,10 +556,28 @@ namespace dilatant
           return physics::contact_pressure(law, k.phi, k.phi_pl) +
                  physics::network_weight(law, k.phi) * k.p_ss;
         };
+        // Passes after the first linearise about the state the last pass
+        // ended with: p_c(phi^k) + zeta mean div u_s^k is the start value.
+        const auto mean_divergence = [&](const auto &some_cell) {
+          if (state.previous_pass == nullptr)
+            return 0.;
+          flow_values_gradients.reinit(dof_cell<dim>(some_cell, *state.flow_dofs));
+          const FEValuesExtractors::Vector solid(0);
+          flow_values_gradients[solid].get_function_divergences(
+            *state.previous_pass, divergence);
+          double integral = 0, volume = 0;
+          for (unsigned int q = 0; q < divergence.size(); ++q)
+            {
+              integral += divergence[q] * flow_values_gradients.JxW(q);
+              volume += flow_values_gradients.JxW(q);
+            }
+          return integral / volume;
+        };
         const Packing own = value(phi_cell);
         const double  p_c = pressure(own);
-        c.contact_pressure_start = p_c;
         c.contact_bulk_viscosity = bulk_viscosity(own);
+        c.contact_pressure_start =
+          p_c + c.contact_bulk_viscosity * mean_divergence(phi_cell);
 
         const unsigned int n_faces = phi_cell->n_faces();
         c.contact_faces.assign(n_faces, typename FlowCoefficients<dim>::ContactFace());
@@ -540,8 +603,10 @@ namespace dilatant
                   phi_cell->face(f)->center() - phi_cell->center();
               if (face.neighbor_in_contact)
                 {
-                  face.neighbor_pressure_start = pressure(other);
                   face.neighbor_bulk_viscosity = bulk_viscosity(other);
+                  face.neighbor_pressure_start =
+                    pressure(other) +
+                    face.neighbor_bulk_viscosity * mean_divergence(neighbor);
                 }
               unsigned int axis = 0;
               for (unsigned int d = 1; d < dim; ++d)
@@ -565,6 +630,7 @@ namespace dilatant
       mutable FEValues<dim>                     flow_values;
       mutable FEValues<dim>                     flow_values_gradients;
       mutable std::vector<SymmetricTensor<2, dim>> strain_rate;
+      mutable std::vector<double>               divergence;
       mutable std::vector<double>               phi;
       mutable std::vector<Tensor<1, dim>>       u_s, u_f, u_s_old, u_f_old,
         u_s_older, u_f_older;

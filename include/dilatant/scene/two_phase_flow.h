@@ -68,6 +68,13 @@ namespace dilatant
        */
       const physics::GranularRheology *rheology = nullptr;
       const GranularState<dim>        *granular = nullptr;
+      /**
+       * 'Coupling scheme = iterated', passes after the first: the flow of
+       * the previous pass (ghosted). The fields above then hold the state
+       * that pass ended with, and the contact pressure is linearised about
+       * it: p_c = p_c(phi^k) - zeta (mean div u_s - mean div u_s^k).
+       */
+      const dealii::TrilinosWrappers::MPI::Vector *previous_pass = nullptr;
     };
 
     /** BDF weights for this step, from the current and previous step sizes. */
@@ -120,6 +127,15 @@ namespace dilatant
 
     unsigned int max_nonlinear_iterations = 20;
     double       nonlinear_tolerance      = 1e-8;
+
+    /**
+     * 'Coupling scheme': whether a step repeats flow and transport until
+     * phi and phi_pl at its end change between two passes by at most
+     * coupling_tolerance times their change over the step (else one pass).
+     */
+    bool         iterated_coupling       = false;
+    double       coupling_tolerance      = 1e-3;
+    unsigned int max_coupling_iterations = 10;
   };
 } // namespace dilatant
 
