@@ -13,6 +13,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scene_variant import write_variant
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -28,21 +29,20 @@ with tempfile.TemporaryDirectory() as work:
         name = "%d_%g" % (rows, step)
         out = os.path.join(work, name)
         prm = os.path.join(work, name + ".prm")
-        with open(prm, "w") as f:
-            f.write("include %s\n" % scene)
-            f.write("set Output directory = %s\n" % out)
-            f.write("subsection Geometry\n  set X repetitions = %d\n  set Y repetitions = %d\n"
-                    "  set Tank length = %.12g\n  set Column length = %.12g\nend\n"
-                    % (2, rows, 2 * 0.007 / rows, 2 * 0.007 / rows))
-            f.write("subsection Initial state\n  set Initial plastic solid fraction = 0.566\nend\n")
-            f.write("subsection Two-phase flow\n  set Maximum nonlinear iterations = 25\nend\n")
-            f.write("subsection Probes\n  set Pore pressure points = %.12g, 0\n"
-                    "  set Solid velocity points = %.12g, 0.0047\nend\n"
-                    % (0.007 / rows, 0.007 / rows))
-            f.write("subsection Time stepping\n  set End time = %g\n  set Time step = %g\n"
-                    "  set Maximum step cuts = 8\nend\n" % (end_time, step))
-            f.write("subsection Field output\n  set Time between field output = %g\nend\n"
-                    % end_time)
+        width, middle = 2 * 0.007 / rows, 0.007 / rows
+        write_variant(prm, scene, out, {
+            "Geometry/X repetitions": 2,
+            "Geometry/Y repetitions": rows,
+            "Geometry/Tank length": "%.12g" % width,
+            "Geometry/Column length": "%.12g" % width,
+            "Initial state/Initial plastic solid fraction": 0.566,
+            "Two-phase flow/Maximum nonlinear iterations": 25,
+            "Probes/Pore pressure points": "%.12g, 0" % middle,
+            "Probes/Solid velocity points": "%.12g, 0.0047" % middle,
+            "Time stepping/End time": "%g" % end_time,
+            "Time stepping/Time step": "%g" % step,
+            "Time stepping/Maximum step cuts": 8,
+            "Field output/Time between field output": "%g" % end_time})
         log = subprocess.run([exe, prm], check=True, capture_output=True, text=True).stdout
         s = read_statistics(os.path.join(out, "statistics"))
         u = [v for k, v in s.items() if k.startswith("Solid velocity x at")][0]

@@ -13,6 +13,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scene_variant import write_variant
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -26,12 +27,9 @@ with tempfile.TemporaryDirectory() as work:
     for regularisation in ("1e-6", "1e-5", "1e-4", "1e-3", "1e-2"):
         out = os.path.join(work, regularisation)
         prm = os.path.join(work, regularisation + ".prm")
-        with open(prm, "w") as f:
-            f.write("include %s\n" % scene)
-            f.write("set Output directory = %s\n" % out)
-            f.write("subsection Granular rheology\n  set Shear rate regularization = %s\nend\n"
-                    % regularisation)
-            f.write("subsection Time stepping\n  set End time = 0.2\nend\n")
+        write_variant(prm, scene, out, {
+            "Granular rheology/Shear rate regularization": regularisation,
+            "Time stepping/End time": 0.2})
         log = subprocess.run([exe, prm], check=True, capture_output=True, text=True).stdout
         s = read_statistics(os.path.join(out, "statistics"))
         print("| %s | %.4e | %.4f | %d | %d | %d |"

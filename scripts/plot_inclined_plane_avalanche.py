@@ -24,6 +24,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scene_variant import write_variant
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -66,18 +67,15 @@ def run(phi_pl):
         if len(s["Time (s)"]) and s["Time (s)"][-1] >= end_time * (1 - 1e-12):
             return phi_pl
     prm = os.path.join(work, "%g.prm" % phi_pl)
-    with open(prm, "w") as f:
-        f.write("include %s\n" % scene)
-        f.write("set Output directory = %s\n" % out)
-        f.write("subsection Initial state\n  set Initial plastic solid fraction = %g\nend\n"
-                % phi_pl)
-        f.write("subsection Two-phase flow\n  set Maximum nonlinear iterations = 25\nend\n")
-        # Steps of up to 0.05 s; a failed Newton solve is cut (up to 8
-        # halvings) and the step grows back by 1.2 per step.
-        f.write("subsection Time stepping\n  set End time = %g\n  set Time step = 0.05\n"
-                "  set Maximum step cuts = 8\nend\n" % end_time)
-        f.write("subsection Field output\n  set Time between field output = %g\nend\n"
-                % end_time)
+    # Steps of up to 0.05 s; a failed Newton solve is cut (up to 8 halvings)
+    # and the step grows back by 1.2 per step.
+    write_variant(prm, scene, out, {
+        "Initial state/Initial plastic solid fraction": "%g" % phi_pl,
+        "Two-phase flow/Maximum nonlinear iterations": 25,
+        "Time stepping/End time": "%g" % end_time,
+        "Time stepping/Time step": 0.05,
+        "Time stepping/Maximum step cuts": 8,
+        "Field output/Time between field output": "%g" % end_time})
     with open(log_file, "w") as log:
         subprocess.run([exe, prm], check=True, stdout=log, stderr=subprocess.STDOUT)
     return phi_pl
