@@ -2,6 +2,7 @@
 #include <dilatant/input_error.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace dilatant
 {
@@ -88,11 +89,24 @@ namespace dilatant
 
 
 
+  namespace
+  {
+    // Round-off in summing steps must not add a sliver of a step at a
+    // target time: it grows with the number of steps, i.e. with the
+    // target time over the step.
+    double
+    slack(const double step_size, const double target)
+    {
+      return 1e-9 * std::max(step_size, std::abs(target));
+    }
+  } // namespace
+
+
+
   bool
   TimeStepControl::finished(const double time) const
   {
-    // Round-off in summing steps must not add a sliver of a step at the end.
-    return time >= end_time - 1e-9 * step_size;
+    return time >= end_time - slack(step_size, end_time);
   }
 
 
@@ -104,6 +118,7 @@ namespace dilatant
     const double target    = time < -1e-9 * step_size ? 0. : end_time;
     const double remaining = target - time;
     // Take the remainder in one step when a full step would leave a sliver.
-    return remaining < step_size * (1 + 1e-9) ? remaining : step_size;
+    return remaining < step_size + slack(step_size, target) ? remaining :
+                                                              step_size;
   }
 } // namespace dilatant
