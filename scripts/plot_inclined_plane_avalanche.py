@@ -29,7 +29,7 @@ from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
-end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 300
+end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 800
 png = sys.argv[3] if len(sys.argv) > 3 else os.path.join(
     root, "doc", "verification", "inclined_plane_avalanche.png")
 work = sys.argv[4] if len(sys.argv) > 4 else os.path.join(
