@@ -126,8 +126,7 @@ namespace dilatant
           const double phi_K  = std::max(double(phi[i]), 0.);
           const double phi_pl = plastic_fraction(i);
           const double p_s =
-            physics::contact_pressure(law, phi_K, phi_pl) +
-            physics::network_weight(law, phi_K) * shear_pressure(i);
+            physics::solid_pressure(law, phi_K, phi_pl, shear_pressure(i));
           const double I =
             physics::viscous_number(law, fluid_dynamic_viscosity, shear_rate, p_s);
           // Below the network fraction both fields only move with the

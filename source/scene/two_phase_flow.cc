@@ -553,8 +553,7 @@ namespace dilatant
         // network weight; the sources keep p_ss at 0 where the grains form
         // no network).
         const auto pressure = [&](const Packing &k) {
-          return physics::contact_pressure(law, k.phi, k.phi_pl) +
-                 physics::network_weight(law, k.phi) * k.p_ss;
+          return physics::solid_pressure(law, k.phi, k.phi_pl, k.p_ss);
         };
         // Passes after the first linearise about the state the last pass
         // ended with: p_c(phi^k) + zeta mean div u_s^k is the start value.

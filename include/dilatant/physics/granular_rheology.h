@@ -241,6 +241,19 @@ namespace dilatant
                         1.);
     }
 
+    /**
+     * Solid pressure p_s = p_c(phi, phi_pl) + w(phi) p_ss of a cell (Pa),
+     * w the network weight: the one definition the flow and the sources use.
+     */
+    inline double
+    solid_pressure(const GranularRheology &r,
+                   const double            phi,
+                   const double            phi_pl,
+                   const double            shear_pressure)
+    {
+      return contact_pressure(r, phi, phi_pl) + network_weight(r, phi) * shear_pressure;
+    }
+
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
     inline double
     equilibrium_solid_fraction(const GranularRheology &r, const double viscous_number)
