@@ -5,7 +5,11 @@ phi_o from 0.56 to 0.59: runs the scene for each initial plastic fraction
 phi_pl,0 (the layer settled normal to the bed at that phi_pl) to the end
 time, two runs at a time, and plots the surface velocity (solid velocity
 probe at y = 4.7 mm), the basal excess pore pressure and the final velocity
-profiles against the analytic steady mu(I_v) profile; prints a table.
+profiles against the analytic steady mu(I_v) profile; prints a table and
+writes the two time series of every packing as a table (tab-separated, next
+to the PNG, same name with _series.tsv): every 0.05 s up to 2 s, then
+every second (values at those times interpolated linearly between the
+steps, which are 0.05 s apart except after a step cut).
 Runs are kept in the work directory and reused when they reached the end
 time (delete it to rerun).
   scripts/plot_inclined_plane_avalanche.py [build/dilatant] [end time (s)]
@@ -86,6 +90,9 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
     list(pool.map(run, plastic_fractions))
 
 fig, (ax_u, ax_p, ax_y) = plt.subplots(1, 3, figsize=(15, 4.5))
+series_times = np.concatenate((np.arange(0, 2, 0.05), np.arange(2, end_time + 0.5, 1.0)))
+series_times = series_times[series_times <= end_time * (1 + 1e-12)]
+series_header, series_columns = ["time (s)"], [series_times]
 print("I_v = %.4g, phi_inf = %.4f in steady flow" % (I_steady, phi_steady))
 print("| phi_pl,0 | phi_o | u_s(4.7 mm) at 1 s (m/s) | smallest basal p (Pa) | "
       "u_s(4.7 mm) at t_end (m/s) | basal p at t_end (Pa) | mean phi at t_end | "
@@ -114,6 +121,9 @@ for phi_pl in plastic_fractions:
     yy = np.linspace(0, h, 50)
     ax_y.plot(1e3 * u_steady * (1 - (1 - yy / h) ** 2), 1e3 * yy, "-", lw=0.8,
               color=line.get_color())
+    series_header += ["u_s(4.7 mm) (m/s), phi_o = %s" % phi_o,
+                      "basal p (Pa), phi_o = %s" % phi_o]
+    series_columns += [np.interp(series_times, t, u), np.interp(series_times, t, p)]
     at_1s = np.interp(1.0, t, u)
     print("| %g | %s | %.3e | %.3f | %.3e | %.3f | %.4f | %.3e | %d | %d |"
           % (phi_pl, phi_o, at_1s, p.min(), u[-1], p[-1], np.mean(phi_rows[layer]),
@@ -133,3 +143,13 @@ fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
+series = os.path.splitext(png)[0] + "_series.tsv"
+with open(series, "w") as f:
+    f.write("# Submerged avalanche (prm/verification/inclined_plane_avalanche.prm): "
+            "solid velocity along the slope at y = 4.7 mm and basal excess pore "
+            "pressure at (0.175 mm, 0), written by "
+            "scripts/plot_inclined_plane_avalanche.py\n")
+    f.write("\t".join(series_header) + "\n")
+    for row in np.array(series_columns).T:
+        f.write("\t".join("%.6g" % v for v in row) + "\n")
+print("wrote " + series)
