@@ -139,12 +139,18 @@ namespace dilatant
               next_pl[i] = network ? physics::evolved_plastic_fraction(
                                        law, phi_pl, delta, shear_rate, dt) :
                                      phi_pl;
-              // The step limit counts cells whose phi_pl changes (not those
-              // held at the cap phi_rcp).
+              // The log reports phi_pl of the network cells below the cap
+              // phi_rcp. The step limit counts those whose contact pressure
+              // depends on phi_pl: not those held at the cap, nor those
+              // without contacts (phi <= phi_pl) before and after the change
+              // whose phi_pl moves away from phi (delta <= 0): their p_c is
+              // 0 whatever phi_pl is, now and later. A dilating one is
+              // counted, so that it comes into contact in small steps.
               if (network && next_pl[i] < law.random_close_packing)
                 {
-                  report.max_plastic_rate =
-                    std::max(report.max_plastic_rate, std::abs(delta) * shear_rate);
+                  if (phi_K > std::min(phi_pl, double(next_pl[i])) || delta > 0)
+                    report.max_plastic_rate =
+                      std::max(report.max_plastic_rate, std::abs(delta) * shear_rate);
                   report.min_plastic_fraction =
                     std::min(report.min_plastic_fraction, double(next_pl[i]));
                   report.max_plastic_fraction =
