@@ -172,6 +172,9 @@ namespace dilatant
     // its part without face flux, v - Pi v, and the same flux on a
     // neighbour.
     std::vector<double>         solid_flux(dofs_per_cell), neighbor_flux(dofs_per_cell);
+    // The same with each face's flux weighted by its upwind ratio: the
+    // cell's change of phi in the transport step, up to -dt phi_K / |K|.
+    std::vector<double>         compaction_flux(dofs_per_cell);
     std::vector<Tensor<1, dim>> non_flux_part(dofs_per_cell);
     FEValues<dim> fe_neighbor_values(fe, quadrature, update_gradients | update_JxW_values);
     FullMatrix<double>                   neighbor_matrix(dofs_per_cell, dofs_per_cell);
@@ -332,6 +335,7 @@ namespace dilatant
               Assert(contact_pressure_coupling,
                      ExcMessage("use_contact_pressure() was not called"));
               std::fill(solid_flux.begin(), solid_flux.end(), 0.);
+              std::fill(compaction_flux.begin(), compaction_flux.end(), 0.);
               std::fill(non_flux_part.begin(), non_flux_part.end(), Tensor<1, dim>());
               for (unsigned int k = 0; k < n_q; ++k)
                 for (unsigned int i = 0; i < dofs_per_cell; ++i)
@@ -342,6 +346,7 @@ namespace dilatant
                   fe_face_values.reinit(cell, face_no);
                   const Tensor<1, dim> lever =
                     cell->face(face_no)->center() - cell->center();
+                  const double upwind_ratio = c.contact_faces[face_no].upwind_ratio;
                   for (unsigned int k = 0; k < face_quadrature.size(); ++k)
                     {
                       const Tensor<1, dim> &n   = fe_face_values.normal_vector(k);
@@ -351,6 +356,7 @@ namespace dilatant
                           const double flux =
                             (fe_face_values[solid].value(i, k) * n) * JxW;
                           solid_flux[i] += flux;
+                          compaction_flux[i] += upwind_ratio * flux;
                           non_flux_part[i] -= flux * lever;
                         }
                     }
@@ -382,7 +388,7 @@ namespace dilatant
                               pressure_weight[i]);
                   if (row != 0)
                     for (unsigned int j = 0; j < dofs_per_cell; ++j)
-                      cell_matrix(i, j) += row * solid_flux[j];
+                      cell_matrix(i, j) += row * compaction_flux[j];
                 }
 
               // The neighbours' implicit change in g.

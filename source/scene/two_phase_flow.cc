@@ -365,6 +365,9 @@ namespace dilatant
         , flow_values_gradients(state.flow_dofs->get_fe(),
                                 quadrature,
                                 update_gradients | update_JxW_values)
+        , flow_face_values(state.flow_dofs->get_fe(),
+                           QGauss<dim - 1>(3),
+                           update_values | update_normal_vectors | update_JxW_values)
         , strain_rate(quadrature.size())
         , divergence(quadrature.size())
         , phi(quadrature.size())
@@ -421,15 +424,10 @@ namespace dilatant
             flow_values_gradients.reinit(flow_cell);
             flow_values_gradients[solid].get_function_symmetric_gradients(
               *state.iterate, strain_rate);
-            double mean_divergence = 0, volume = 0;
-            for (unsigned int q = 0; q < points.size(); ++q)
-              {
-                mean_divergence +=
-                  trace(strain_rate[q]) * flow_values_gradients.JxW(q);
-                volume += flow_values_gradients.JxW(q);
-              }
             c.solid_pressure_iterate_change =
-              -c.contact_bulk_viscosity * mean_divergence / volume;
+              c.contact ? -c.contact_bulk_viscosity *
+                            compaction_rate(phi_cell, *state.iterate, c) :
+                          0.;
             solid_pressure = std::max(
               c.contact_pressure_start + c.solid_pressure_iterate_change, 0.);
           }
@@ -516,6 +514,44 @@ namespace dilatant
       }
 
     private:
+      /** int_f u_s . n over each face f of the cell, u_s of @p flow. */
+      void
+      face_fluxes(const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
+                  const TrilinosWrappers::MPI::Vector                  &flow_vector,
+                  std::vector<double>                                  &fluxes) const
+      {
+        const auto flow_cell = dof_cell<dim>(phi_cell, *state.flow_dofs);
+        const FEValuesExtractors::Vector solid(0);
+        fluxes.assign(phi_cell->n_faces(), 0.);
+        face_u_s.resize(flow_face_values.n_quadrature_points);
+        for (const unsigned int f : phi_cell->face_indices())
+          {
+            flow_face_values.reinit(flow_cell, f);
+            flow_face_values[solid].get_function_values(flow_vector, face_u_s);
+            for (unsigned int q = 0; q < face_u_s.size(); ++q)
+              fluxes[f] += face_u_s[q] * flow_face_values.normal_vector(q) *
+                           flow_face_values.JxW(q);
+          }
+      }
+
+      /**
+       * sum_f upwind_ratio_f flux_f(u_s) / |K|: the rate at which the
+       * transport step compacts the cell with the solid velocity of
+       * @p flow, over phi_K (the 'mean div u_s' of the implicit contact
+       * pressure; see FlowCoefficients::ContactFace).
+       */
+      double
+      compaction_rate(const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
+                      const TrilinosWrappers::MPI::Vector                  &flow_vector,
+                      const FlowCoefficients<dim>                          &c) const
+      {
+        face_fluxes(phi_cell, flow_vector, fluxes);
+        double rate = 0;
+        for (const unsigned int f : phi_cell->face_indices())
+          rate += c.contact_faces[f].upwind_ratio * fluxes[f];
+        return rate / phi_cell->measure();
+      }
+
       /**
        * The solid pressure p_c(phi^n, phi_pl) + p_ss of the cell, its bulk
        * viscosity dt phi dp_c/dphi, and the weights of the reconstructed
@@ -575,11 +611,39 @@ namespace dilatant
         const Packing own = value(phi_cell);
         const double  p_c = pressure(own);
         c.contact_bulk_viscosity = bulk_viscosity(own);
-        c.contact_pressure_start =
-          p_c + c.contact_bulk_viscosity * mean_divergence(phi_cell);
 
         const unsigned int n_faces = phi_cell->n_faces();
         c.contact_faces.assign(n_faces, typename FlowCoefficients<dim>::ContactFace());
+        // Passes after the first: upwind ratios by the iterate's face
+        // fluxes, as the transport step will take them (solid entering
+        // from a neighbour, across a periodic boundary too, brings its
+        // phi; through the domain boundary none). The fixed point of the
+        // passes does not depend on them, only how fast they reach it: at
+        // the surface of a packing the own-cell weights let each pass see
+        // the surface cell empty anew (31 passes instead of 7 in
+        // tests/app/coupled_lithostatic_rest). The first pass (and the
+        // single pass) keeps the own-cell weights: linearised about the
+        // start of the step, the emptying surface cell would turn into
+        // tension (a rigid translation does not compact the packing).
+        if (state.previous_pass != nullptr && c.contact_bulk_viscosity > 0)
+          {
+            face_fluxes(phi_cell, *state.iterate, fluxes);
+            for (const unsigned int f : phi_cell->face_indices())
+              if (fluxes[f] < 0)
+                {
+                  double upwind = 0;
+                  if (!phi_cell->at_boundary(f))
+                    upwind = value(phi_cell->neighbor(f)).phi;
+                  else if (phi_cell->has_periodic_neighbor(f))
+                    upwind = value(phi_cell->periodic_neighbor(f)).phi;
+                  c.contact_faces[f].upwind_ratio = upwind / own.phi;
+                }
+          }
+        c.contact_pressure_start =
+          p_c + (state.previous_pass == nullptr || c.contact_bulk_viscosity == 0 ?
+                   0. :
+                   c.contact_bulk_viscosity *
+                     compaction_rate(phi_cell, *state.previous_pass, c));
         // Cells without solid pressure (no contacts, no p_ss) get no g.
         if (p_c <= 0)
           return;
@@ -628,8 +692,10 @@ namespace dilatant
       mutable FEFaceValues<dim>                 phi_face_values;
       mutable FEValues<dim>                     flow_values;
       mutable FEValues<dim>                     flow_values_gradients;
+      mutable FEFaceValues<dim>                 flow_face_values;
+      mutable std::vector<Tensor<1, dim>>       face_u_s;
       mutable std::vector<SymmetricTensor<2, dim>> strain_rate;
-      mutable std::vector<double>               divergence;
+      mutable std::vector<double>               divergence, fluxes;
       mutable std::vector<double>               phi;
       mutable std::vector<Tensor<1, dim>>       u_s, u_f, u_s_old, u_f_old,
         u_s_older, u_f_older;

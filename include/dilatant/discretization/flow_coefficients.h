@@ -114,8 +114,19 @@ namespace dilatant
      * surface of the packing) if not; wall faces have weight 0. See
      * doc/model.md, "Contact pressure".
      */
+    /**
+     * The column of the cell's own implicit change is sum_faces
+     * upwind_ratio_f * flux_f(u) (mean div u_s above stands for it over
+     * the cell volume). upwind_ratio_f = 1 makes it the cell-mean
+     * divergence (the first coupling pass, the single pass). Passes after
+     * the first follow the transport step: over a face where the solid
+     * enters (by the iterate's flux) phi changes with the phi of the cell
+     * it comes from, upwind_ratio_f = phi_upwind,f / phi_K (0 where clear
+     * fluid enters).
+     */
     struct ContactFace
     {
+      double                 upwind_ratio = 1;
       dealii::Tensor<1, dim> gradient_weight; // 1/m
       bool                   neighbor_in_contact    = false;
       double                 neighbor_pressure_start = 0;
