@@ -424,10 +424,27 @@ namespace dilatant
             flow_values_gradients.reinit(flow_cell);
             flow_values_gradients[solid].get_function_symmetric_gradients(
               *state.iterate, strain_rate);
-            c.solid_pressure_iterate_change =
-              c.contact ? -c.contact_bulk_viscosity *
-                            compaction_rate(phi_cell, *state.iterate, c) :
-                          0.;
+            // The iterate's compaction rate: its cell-mean divergence, or
+            // with upwind ratios (passes after the first) its weighted face
+            // fluxes, computed with the ratios.
+            double compaction = 0;
+            if (c.contact && upwind_weighted)
+              {
+                for (const unsigned int f : phi_cell->face_indices())
+                  compaction += c.contact_faces[f].upwind_ratio * fluxes[f];
+                compaction /= phi_cell->measure();
+              }
+            else
+              {
+                double volume = 0;
+                for (unsigned int q = 0; q < points.size(); ++q)
+                  {
+                    compaction += trace(strain_rate[q]) * flow_values_gradients.JxW(q);
+                    volume += flow_values_gradients.JxW(q);
+                  }
+                compaction /= volume;
+              }
+            c.solid_pressure_iterate_change = -c.contact_bulk_viscosity * compaction;
             solid_pressure = std::max(
               c.contact_pressure_start + c.solid_pressure_iterate_change, 0.);
           }
@@ -514,7 +531,7 @@ namespace dilatant
       }
 
     private:
-      /** int_f u_s . n over each face f of the cell, u_s of @p flow. */
+      /** int_f u_s . n over each face f of the cell, u_s of @p flow_vector. */
       void
       face_fluxes(const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
                   const TrilinosWrappers::MPI::Vector                  &flow_vector,
@@ -532,24 +549,6 @@ namespace dilatant
               fluxes[f] += face_u_s[q] * flow_face_values.normal_vector(q) *
                            flow_face_values.JxW(q);
           }
-      }
-
-      /**
-       * sum_f upwind_ratio_f flux_f(u_s) / |K|: the rate at which the
-       * transport step compacts the cell with the solid velocity of
-       * @p flow, over phi_K (the 'mean div u_s' of the implicit contact
-       * pressure; see FlowCoefficients::ContactFace).
-       */
-      double
-      compaction_rate(const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
-                      const TrilinosWrappers::MPI::Vector                  &flow_vector,
-                      const FlowCoefficients<dim>                          &c) const
-      {
-        face_fluxes(phi_cell, flow_vector, fluxes);
-        double rate = 0;
-        for (const unsigned int f : phi_cell->face_indices())
-          rate += c.contact_faces[f].upwind_ratio * fluxes[f];
-        return rate / phi_cell->measure();
       }
 
       /**
@@ -620,12 +619,15 @@ namespace dilatant
         // phi; through the domain boundary none). The fixed point of the
         // passes does not depend on them, only how fast they reach it: at
         // the surface of a packing the own-cell weights let each pass see
-        // the surface cell empty anew (31 passes instead of 7 in
+        // the surface cell empty anew (31 passes instead of 8 in
         // tests/app/coupled_lithostatic_rest). The first pass (and the
         // single pass) keeps the own-cell weights: linearised about the
         // start of the step, the emptying surface cell would turn into
         // tension (a rigid translation does not compact the packing).
-        if (state.previous_pass != nullptr && c.contact_bulk_viscosity > 0)
+        // 'fluxes' keeps the iterate's face fluxes for evaluate().
+        upwind_weighted =
+          state.previous_pass != nullptr && c.contact_bulk_viscosity > 0;
+        if (upwind_weighted)
           {
             face_fluxes(phi_cell, *state.iterate, fluxes);
             for (const unsigned int f : phi_cell->face_indices())
@@ -639,11 +641,16 @@ namespace dilatant
                   c.contact_faces[f].upwind_ratio = upwind / own.phi;
                 }
           }
-        c.contact_pressure_start =
-          p_c + (state.previous_pass == nullptr || c.contact_bulk_viscosity == 0 ?
-                   0. :
-                   c.contact_bulk_viscosity *
-                     compaction_rate(phi_cell, *state.previous_pass, c));
+        c.contact_pressure_start = p_c;
+        if (upwind_weighted)
+          {
+            face_fluxes(phi_cell, *state.previous_pass, previous_fluxes);
+            double compaction = 0;
+            for (const unsigned int f : phi_cell->face_indices())
+              compaction += c.contact_faces[f].upwind_ratio * previous_fluxes[f];
+            c.contact_pressure_start +=
+              c.contact_bulk_viscosity * compaction / phi_cell->measure();
+          }
         // Cells without solid pressure (no contacts, no p_ss) get no g.
         if (p_c <= 0)
           return;
@@ -695,7 +702,9 @@ namespace dilatant
       mutable FEFaceValues<dim>                 flow_face_values;
       mutable std::vector<Tensor<1, dim>>       face_u_s;
       mutable std::vector<SymmetricTensor<2, dim>> strain_rate;
-      mutable std::vector<double>               divergence, fluxes;
+      mutable std::vector<double>               divergence, fluxes, previous_fluxes;
+      // Whether this cell's contact faces carry upwind ratios.
+      mutable bool                              upwind_weighted = false;
       mutable std::vector<double>               phi;
       mutable std::vector<Tensor<1, dim>>       u_s, u_f, u_s_old, u_f_old,
         u_s_older, u_f_older;
