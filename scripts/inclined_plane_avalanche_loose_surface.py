@@ -13,7 +13,6 @@ end time (delete it to rerun).
 """
 import concurrent.futures
 import os
-import subprocess
 import sys
 
 import matplotlib
@@ -23,7 +22,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import write_variant
+from scene_variant import run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -57,19 +56,9 @@ def directory(name):
 
 
 def run(name):
-    out = directory(name)
-    statistics = os.path.join(out, "statistics")
-    if os.path.exists(statistics):
-        s = read_statistics(statistics)
-        if len(s["Time (s)"]) and s["Time (s)"][-1] >= end_time * (1 - 1e-12):
-            return name
     entries = dict(common)
     entries.update(variants[name])
-    write_variant(out + ".prm", scene, out, entries)
-    with open(out + ".log", "w") as log:
-        subprocess.run([exe, out + ".prm"], check=True, stdout=log,
-                       stderr=subprocess.STDOUT)
-    return name
+    run_cached(exe, scene, directory(name), entries, end_time)
 
 
 os.makedirs(work, exist_ok=True)

@@ -18,7 +18,6 @@ time (delete it to rerun).
 import concurrent.futures
 import math
 import os
-import subprocess
 import sys
 
 import matplotlib
@@ -28,7 +27,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import write_variant
+from scene_variant import run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -63,26 +62,15 @@ def steady_profile(solid_volume):
 
 
 def run(phi_pl):
-    out = os.path.join(work, "%g" % phi_pl)
-    statistics = os.path.join(out, "statistics")
-    log_file = os.path.join(work, "%g.log" % phi_pl)
-    if os.path.exists(statistics) and os.path.exists(log_file):
-        s = read_statistics(statistics)
-        if len(s["Time (s)"]) and s["Time (s)"][-1] >= end_time * (1 - 1e-12):
-            return phi_pl
-    prm = os.path.join(work, "%g.prm" % phi_pl)
     # Steps of up to 0.05 s; a failed Newton solve is cut (up to 8 halvings)
     # and the step grows back by 1.2 per step.
-    write_variant(prm, scene, out, {
+    run_cached(exe, scene, os.path.join(work, "%g" % phi_pl), {
         "Initial state/Initial plastic solid fraction": "%g" % phi_pl,
         "Two-phase flow/Maximum nonlinear iterations": 25,
         "Time stepping/End time": "%g" % end_time,
         "Time stepping/Time step": 0.05,
         "Time stepping/Maximum step cuts": 8,
-        "Field output/Time between field output": "%g" % end_time})
-    with open(log_file, "w") as log:
-        subprocess.run([exe, prm], check=True, stdout=log, stderr=subprocess.STDOUT)
-    return phi_pl
+        "Field output/Time between field output": "%g" % end_time}, end_time)
 
 
 os.makedirs(work, exist_ok=True)

@@ -1,4 +1,9 @@
-"""Write a parameter file that includes a scene and overrides some entries."""
+"""Write a parameter file that includes a scene and overrides some entries;
+run it, or reuse a run that already reached its end time."""
+import os
+import subprocess
+
+from statistics_file import read_statistics
 
 
 def write_variant(path, scene, output_directory, entries):
@@ -13,3 +18,19 @@ def write_variant(path, scene, output_directory, entries):
                 f.write("subsection %s\n" % section)
             f.write("set %s = %s\n" % (entry, value))
             f.write("end\n" * len(sections))
+
+
+def run_cached(exe, scene, output_directory, entries, end_time):
+    """Run the scene with entries as output_directory + '.prm', its log in
+    output_directory + '.log', unless a run there (statistics and log)
+    already reached end_time."""
+    statistics = os.path.join(output_directory, "statistics")
+    log_file = output_directory + ".log"
+    if os.path.exists(statistics) and os.path.exists(log_file):
+        s = read_statistics(statistics)
+        if len(s["Time (s)"]) and s["Time (s)"][-1] >= end_time * (1 - 1e-12):
+            return
+    write_variant(output_directory + ".prm", scene, output_directory, entries)
+    with open(log_file, "w") as log:
+        subprocess.run([exe, output_directory + ".prm"], check=True, stdout=log,
+                       stderr=subprocess.STDOUT)
