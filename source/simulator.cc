@@ -218,6 +218,8 @@ namespace dilatant
       flow_system.make_ghosted_vector();
     ghosted_iterate = iterate;
 
+    // The packed reading of the surface cells, from the phi the flow uses.
+    granular.update_surface_packing(transport_system, two_phase_flow.gravity_vector());
     typename TwoPhaseFlow<dim>::State state;
     state.solid_fraction_dofs = &transport_system.get_dof_handler();
     state.solid_fraction      = &transport_system.solid_fraction();
@@ -879,6 +881,8 @@ namespace dilatant
                                     flow_system.get_dof_handler(),
                                     new_flow,
                                     step_size);
+                    granular.update_surface_packing(transport_system,
+                                                    two_phase_flow.gravity_vector());
                     granular_sources = granular.apply_sources(
                       transport_system,
                       flow_system.get_dof_handler(),

@@ -33,6 +33,21 @@ namespace dilatant
                       "field moving with the grains, 0 at t = 0), so that "
                       "p_s = p_c + p_ss. 'false': p_s = p_c and nothing of "
                       "it is stored or computed.");
+    prm.declare_entry(
+      "Surface cell closures",
+      "packed part",
+      Patterns::Selection("packed part|cell mean"),
+      "With the shear-induced pressure: how a cell at the surface of a "
+      "packing, partly filled as the surface passes through it, reads the "
+      "closures of p_ss. 'packed part': its grains form a packing of solid "
+      "fraction phi_e = phi + s (phi_below - phi)^+, s = clamp(1 - "
+      "phi_above/phi, 0, 1) (phi of the face neighbours below and above "
+      "along gravity) over part of the cell: p_inf is that of phi_e, and the "
+      "viscous number (of the frictional viscosity and of the dilatancy law) "
+      "reads the packing's pressure p_c + w(phi_e) p_ss; the cell's solid "
+      "pressure stays p_c + w(phi) p_ss. Inside a packing phi_e = phi. 'cell "
+      "mean': phi_e = phi everywhere (a partly filled surface cell then "
+      "cannot carry its weight by its solid pressure; see doc/model.md).");
     prm.leave_subsection();
   }
 
@@ -45,6 +60,7 @@ namespace dilatant
     prm.enter_subsection("Two-phase flow");
     dilatancy              = prm.get_bool("Dilatancy");
     shear_induced_pressure = prm.get_bool("Shear-induced pressure");
+    packed_surface_cells   = prm.get("Surface cell closures") == "packed part";
     prm.leave_subsection();
   }
 
@@ -60,6 +76,68 @@ namespace dilatant
       phi_pl = transport.make_field(initial_plastic_fraction);
     if (shear_induced_pressure)
       p_ss = transport.make_field(0.);
+  }
+
+
+
+  template <int dim>
+  void
+  GranularState<dim>::update_surface_packing(const TransportSystem<dim> &transport,
+                                             const Tensor<1, dim>       &down)
+  {
+    if (!shear_induced_pressure || !packed_surface_cells)
+      return;
+    const auto &dofs = transport.get_dof_handler();
+    const auto &phi  = transport.solid_fraction();
+    TrilinosWrappers::MPI::Vector packed(dofs.locally_owned_dofs(),
+                                         dofs.get_communicator());
+    std::vector<types::global_dof_index> index(1);
+    const auto value = [&](const auto &cell) {
+      cell->get_dof_indices(index);
+      return std::max(double(phi[index[0]]), 0.);
+    };
+    const Tensor<1, dim> unit_down = down / down.norm();
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const double phi_K = value(cell);
+          // The face neighbours most nearly below and above the cell; a
+          // cell without one (a wall, the domain boundary, a refined
+          // neighbour) keeps its own phi.
+          double       lowest = 0, highest = 0;
+          double       phi_below = -1, phi_above = -1;
+          for (const unsigned int f : cell->face_indices())
+            {
+              Tensor<1, dim> normal = cell->face(f)->center() - cell->center();
+              normal /= normal.norm();
+              const double along = normal * unit_down;
+              double       phi_L = -1;
+              if (!cell->at_boundary(f) && !cell->neighbor(f)->has_children())
+                phi_L = value(cell->neighbor(f));
+              else if (cell->at_boundary(f) && cell->has_periodic_neighbor(f) &&
+                       !cell->periodic_neighbor(f)->has_children())
+                phi_L = value(cell->periodic_neighbor(f));
+              if (along > lowest)
+                {
+                  lowest    = along;
+                  phi_below = phi_L;
+                }
+              if (along < highest)
+                {
+                  highest   = along;
+                  phi_above = phi_L;
+                }
+            }
+          cell->get_dof_indices(index);
+          packed[index[0]] =
+            phi_below < 0 || phi_above < 0 ?
+              phi_K :
+              physics::packed_solid_fraction(phi_K, phi_below, phi_above);
+        }
+    packed.compress(VectorOperation::insert);
+    if (packed_solid_fraction.size() == 0)
+      packed_solid_fraction = transport.make_field(0.);
+    packed_solid_fraction = packed;
   }
 
 
@@ -125,10 +203,13 @@ namespace dilatant
 
           const double phi_K  = std::max(double(phi[i]), 0.);
           const double phi_pl = plastic_fraction(i);
-          const double p_s =
-            physics::solid_pressure(law, phi_K, phi_pl, shear_pressure(i));
-          const double I =
-            physics::viscous_number(law, fluid_dynamic_viscosity, shear_rate, p_s);
+          // I_v of the cell's packing (the packed part of a surface cell).
+          const double phi_e = packed_fraction(i, phi_K);
+          const double I     = physics::viscous_number(
+            law,
+            fluid_dynamic_viscosity,
+            shear_rate,
+            physics::packing_solid_pressure(law, phi_K, phi_pl, shear_pressure(i), phi_e));
           // Below the network fraction both fields only move with the
           // grains (see 'Granular network solid fraction').
           const bool network = phi_K > law.network_solid_fraction;
@@ -160,7 +241,7 @@ namespace dilatant
           if (shear_induced_pressure)
             {
               const double p_inf = physics::stationary_shear_pressure(
-                law, fluid_dynamic_viscosity, shear_rate, phi_K);
+                law, fluid_dynamic_viscosity, shear_rate, phi_e);
               next_ss[i] = network ?
                              physics::relaxed_shear_pressure(law,
                                                              shear_pressure(i),

@@ -418,7 +418,7 @@ namespace dilatant
           contact_pressure(phi_cell, state.step_size, c);
         // The frictional viscosity: |S| of the iterate, p_s = p_c at the end
         // of the step as the iterate compacts the cell.
-        double solid_pressure = 0;
+        double solid_pressure = 0, packing_pressure = 0;
         if (flow.frictional_viscosity)
           {
             flow_values_gradients.reinit(flow_cell);
@@ -447,6 +447,9 @@ namespace dilatant
             c.solid_pressure_iterate_change = -c.contact_bulk_viscosity * compaction;
             solid_pressure = std::max(
               c.contact_pressure_start + c.solid_pressure_iterate_change, 0.);
+            packing_pressure =
+              c.contact ? std::max(solid_pressure + packing_pressure_excess, 0.) :
+                          solid_pressure;
           }
         for (unsigned int q = 0; q < points.size(); ++q)
           {
@@ -459,7 +462,7 @@ namespace dilatant
                 const auto &law = *state.rheology;
                 const double shear_rate = physics::shear_rate(strain_rate[q]);
                 const double I          = physics::viscous_number(
-                  law, rho_f * nu_f, shear_rate, solid_pressure);
+                  law, rho_f * nu_f, shear_rate, packing_pressure);
                 const double friction = physics::friction_coefficient(law, I);
                 const double nu = physics::solid_kinematic_viscosity(
                   law, friction, solid_pressure, shear_rate, rho_s);
@@ -473,7 +476,7 @@ namespace dilatant
                     c.solid_strain_rate[q]     = strain_rate[q];
                     c.solid_viscosity_pressure_slope[q] =
                       physics::frictional_viscosity_pressure_derivative(
-                        law, I, friction, nu, solid_pressure, shear_rate);
+                        law, I, friction, nu, packing_pressure, shear_rate);
                   }
               }
             else
@@ -575,8 +578,9 @@ namespace dilatant
         };
         const auto value = [&](const auto &some_cell) {
           some_cell->get_dof_indices(index);
-          const auto i = index[0];
-          return Packing{std::max(double((*state.solid_fraction)[i]), 0.),
+          const auto   i   = index[0];
+          const double phi = std::max(double((*state.solid_fraction)[i]), 0.);
+          return Packing{phi,
                          state.granular->plastic_fraction(i),
                          state.granular->shear_pressure(i)};
         };
@@ -609,6 +613,15 @@ namespace dilatant
         };
         const Packing own = value(phi_cell);
         const double  p_c = pressure(own);
+        // The viscous number reads the pressure of the cell's packing.
+        phi_cell->get_dof_indices(index);
+        packing_pressure_excess =
+          physics::packing_solid_pressure(law,
+                                          own.phi,
+                                          own.phi_pl,
+                                          own.p_ss,
+                                          state.granular->packed_fraction(index[0], own.phi)) -
+          p_c;
         c.contact_bulk_viscosity = bulk_viscosity(own);
 
         const unsigned int n_faces = phi_cell->n_faces();
@@ -705,6 +718,9 @@ namespace dilatant
       mutable std::vector<double>               divergence, fluxes, previous_fluxes;
       // Whether this cell's contact faces carry upwind ratios.
       mutable bool                              upwind_weighted = false;
+      // p_s inside the cell's packing minus the cell's p_s (0 except in a
+      // partly filled surface cell), from contact_pressure() for evaluate().
+      mutable double                            packing_pressure_excess = 0;
       mutable std::vector<double>               phi;
       mutable std::vector<Tensor<1, dim>>       u_s, u_f, u_s_old, u_f_old,
         u_s_older, u_f_older;

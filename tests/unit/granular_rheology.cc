@@ -9,6 +9,7 @@
 #include <dilatant/physics/strain_rate.h>
 
 #include <iomanip>
+#include <array>
 #include <iostream>
 
 using namespace dilatant::physics;
@@ -103,6 +104,31 @@ main()
   std::cout << "network weight, phi 0.2: " << network_weight(r, 0.2)
             << ", 0.35: " << network_weight(r, 0.35)
             << ", 0.5: " << network_weight(r, 0.5) << '\n';
+
+  // Packing of a surface cell, phi_e = phi + clamp(1 - phi_above/phi, 0, 1)
+  // (phi_below - phi)^+ for (phi, phi_below, phi_above):
+  //   (0.36, 0.57, 0)    under clear fluid: the packing below, 0.57;
+  //   (0.36, 0.57, 0.18) half clear above: 0.36 + 0.5 * 0.21 = 0.465;
+  //   (0.55, 0.56, 0.55) inside a packing: 0.55;
+  //   (0.36, 0.57, 0.5)  denser above (s clamped at 0): 0.36;
+  //   (0.55, 0.54, 0)    looser below: 0.55;  (0, 0.57, 0) no grains: 0.
+  std::cout << "packed solid fraction:";
+  for (const auto &[phi, below, above] :
+       {std::array<double, 3>{{0.36, 0.57, 0}},
+        {{0.36, 0.57, 0.18}},
+        {{0.55, 0.56, 0.55}},
+        {{0.36, 0.57, 0.5}},
+        {{0.55, 0.54, 0}},
+        {{0, 0.57, 0}}})
+    std::cout << ' ' << packed_solid_fraction(phi, below, above);
+  std::cout << '\n';
+  // The cell at phi 0.36 without contacts (phi_pl 0.625), p_ss 0.68 Pa:
+  // its mean p_s = w(0.36) p_ss = 0.6 * 0.68 = 0.408 Pa; its packing's at
+  // phi_e 0.57, w = 1: 0.68 Pa; at phi_e = phi: 0.408 Pa again.
+  std::cout << "surface cell p_s: " << solid_pressure(r, 0.36, 0.625, 0.68)
+            << " Pa, its packing's: "
+            << packing_solid_pressure(r, 0.36, 0.625, 0.68, 0.57) << " Pa, at phi_e = phi: "
+            << packing_solid_pressure(r, 0.36, 0.625, 0.68, 0.36) << " Pa\n";
 
   // Newton slope r = I mu'(I)/mu - |S|^2/(|S|^2 + lambda^2): at I = I_0 =
   // 0.004, mu = 0.425 + 0.34/2 = 0.595, mu' = 0.34 * 0.004 / 0.008^2 =

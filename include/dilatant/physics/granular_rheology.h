@@ -242,6 +242,25 @@ namespace dilatant
     }
 
     /**
+     * The solid fraction phi_e of the packing inside a cell at the surface
+     * of a packing, partly filled as the surface passes through it: its
+     * grains form the packing below it over part of the cell, clear fluid
+     * the rest. From the cell's phi and those of its neighbours below and
+     * above (along gravity):
+     *   phi_e = phi + s (phi_below - phi)^+,  s = clamp(1 - phi_above / phi, 0, 1),
+     * so a cell under clear fluid (phi_above = 0) takes the packing below
+     * it, a cell inside a packing (phi_above ~ phi) keeps its own phi, and
+     * phi_e is continuous in all three. Without grains phi_e = phi.
+     */
+    inline double
+    packed_solid_fraction(const double phi, const double phi_below, const double phi_above)
+    {
+      if (!(phi > 0) || !(phi_below > phi))
+        return phi;
+      return phi + std::clamp(1 - phi_above / phi, 0., 1.) * (phi_below - phi);
+    }
+
+    /**
      * Solid pressure p_s = p_c(phi, phi_pl) + w(phi) p_ss of a cell (Pa),
      * w the network weight: the one definition the flow and the sources use.
      */
@@ -252,6 +271,25 @@ namespace dilatant
                    const double            shear_pressure)
     {
       return contact_pressure(r, phi, phi_pl) + network_weight(r, phi) * shear_pressure;
+    }
+
+    /**
+     * The solid pressure of the cell's packing (Pa), the one its viscous
+     * number reads: p_c(phi, phi_pl) + w(phi_e) p_ss, phi_e the solid
+     * fraction of the packing (packed_solid_fraction; phi_e = phi inside a
+     * packing, where this is the cell's p_s). In a partly filled surface
+     * cell w(phi) < w(phi_e): the cell's mean p_s is smaller than the
+     * pressure among its grains.
+     */
+    inline double
+    packing_solid_pressure(const GranularRheology &r,
+                           const double            phi,
+                           const double            phi_pl,
+                           const double            shear_pressure,
+                           const double            packed_fraction)
+    {
+      return contact_pressure(r, phi, phi_pl) +
+             network_weight(r, packed_fraction) * shear_pressure;
     }
 
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */

@@ -4,6 +4,7 @@
 #include <dilatant/physics/granular_rheology.h>
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -46,6 +47,29 @@ namespace dilatant
 
     bool dilatancy              = false;
     bool shear_induced_pressure = false;
+    /**
+     * 'Surface cell closures = packed part': p_inf and the viscous number
+     * of a cell at the surface of a packing are those of its packed part
+     * (physics::packed_solid_fraction); 'cell mean': of the cell's mean phi.
+     */
+    bool packed_surface_cells = true;
+
+    /**
+     * The packed reading phi_e of every cell from the current phi of
+     * @p transport and its face neighbours along gravity @p down (only
+     * with p_ss and packed surface cells). Called whenever phi changes
+     * before the flow or the sources use it.
+     */
+    void
+    update_surface_packing(const TransportSystem<dim>   &transport,
+                           const dealii::Tensor<1, dim> &down);
+
+    /** phi_e of a cell with solid fraction @p phi (its DoF index @p i). */
+    double
+    packed_fraction(const dealii::types::global_dof_index i, const double phi) const
+    {
+      return packed_solid_fraction.size() == 0 ? phi : double(packed_solid_fraction[i]);
+    }
 
     /** phi_pl = @p initial_plastic_fraction and p_ss = 0 in every cell. */
     void
@@ -88,6 +112,8 @@ namespace dilatant
     /** Ghosted fields (empty when switched off). */
     dealii::TrilinosWrappers::MPI::Vector phi_pl;
     dealii::TrilinosWrappers::MPI::Vector p_ss;
+    /** phi_e per cell (ghosted; empty unless it differs from phi). */
+    dealii::TrilinosWrappers::MPI::Vector packed_solid_fraction;
 
   private:
     double uniform_plastic_fraction = 0;
