@@ -2,8 +2,10 @@
 """The late pore pressure of the loose avalanche
 (prm/verification/inclined_plane_avalanche.prm at phi_pl,0 = 0.519, phi_o =
 0.561): runs it to the end time on 20, 40 (the scene's) and 80 rows of cells
-and on 40 rows with the viscous number's pressure floor at 1e-3 Pa (instead
-of 0.5 Pa), two runs at a time, all at steps of up to 0.05 s; plots the basal excess pore pressure and the surface velocity
+with the surface cells read as packed (the default 'Two-phase flow/Surface
+cell closures = packed part') and on 40 rows with all closures of the cell
+means ('cell mean'), two runs at a time, all at steps of up to 0.05 s;
+plots the basal excess pore pressure and the surface velocity
 against time and the final profiles of phi and u_s per row; prints the
 pressure and velocity at a few times and the state of the top rows at the
 end. Runs are kept in the work directory and reused when they reached the
@@ -46,8 +48,8 @@ variants = {
     "20 rows": {"Geometry/Y repetitions": 20},
     "40 rows": {},
     "80 rows": {"Geometry/Y repetitions": 80},
-    "40 rows, pressure floor 1e-3 Pa": {
-        "Granular rheology/Viscous number pressure floor": 1e-3},
+    "40 rows, cell mean": {
+        "Two-phase flow/Surface cell closures": "cell mean"},
 }
 
 
@@ -102,7 +104,8 @@ ax_y.set_xlabel("phi per row of cells at the end")
 ax_y.set_ylabel("y (mm)")
 ax_y.set_ylim(4.0, 5.2)
 fig.suptitle(r"Loose avalanche ($\phi_o$ = 0.561): the late pore pressure on "
-             "three meshes and with a lower pressure floor of I_v")
+             "three meshes (packed surface cells) and with closures of the "
+             "cell means")
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)

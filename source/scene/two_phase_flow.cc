@@ -522,7 +522,7 @@ namespace dilatant
       boundary_solid_fraction(
         const typename Triangulation<dim>::active_cell_iterator &cell,
         const unsigned int                                      face_no,
-        const std::vector<Point<dim>>                          &points,
+        [[maybe_unused]] const std::vector<Point<dim>>         &points,
         std::vector<double> &solid_fraction) const override
       {
         const auto phi_cell = dof_cell<dim>(cell, *state.solid_fraction_dofs);
