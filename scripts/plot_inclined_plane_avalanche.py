@@ -84,8 +84,8 @@ series_header, series_columns = ["time (s)"], [series_times]
 print("I_v = %.4g, phi_inf = %.4f in steady flow" % (I_steady, phi_steady))
 print("| phi_pl,0 | phi_o | u_s(4.7 mm) at 1 s (m/s) | smallest basal p (Pa) | "
       "u_s(4.7 mm) at t_end (m/s) | basal p at t_end (Pa) | mean phi at t_end | "
-      "steady u_surface (m/s) | steps | step cuts |")
-print("|---|---|---|---|---|---|---|---|---|---|")
+      "steady u_surface (m/s) | steps | step cuts | top rows at t_end (phi) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for phi_pl in plastic_fractions:
     out = os.path.join(work, "%g" % phi_pl)
     log = open(os.path.join(work, "%g.log" % phi_pl)).read()
@@ -113,9 +113,12 @@ for phi_pl in plastic_fractions:
                       "basal p (Pa), phi_o = %s" % phi_o]
     series_columns += [np.interp(series_times, t, u), np.interp(series_times, t, p)]
     at_1s = np.interp(1.0, t, u)
-    print("| %g | %s | %.3e | %.3f | %.3e | %.3f | %.4f | %.3e | %d | %d |"
+    # The two highest rows holding grains (beyond the trace above a layer).
+    top = np.where(phi_rows > 1e-2)[0][-2:]
+    print("| %g | %s | %.3e | %.3f | %.3e | %.3f | %.4f | %.3e | %d | %d | %s |"
           % (phi_pl, phi_o, at_1s, p.min(), u[-1], p[-1], np.mean(phi_rows[layer]),
-             u_steady, len(t) - 1, cuts))
+             u_steady, len(t) - 1, cuts,
+             ", ".join("%.3f" % phi_rows[i] for i in top)))
 ax_u.set_yscale("log")
 ax_u.set_xlabel("time (s)")
 ax_u.set_ylabel("surface velocity u_s at y = 4.7 mm (mm/s)")

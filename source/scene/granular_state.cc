@@ -38,16 +38,18 @@ namespace dilatant
       "packed part",
       Patterns::Selection("packed part|cell mean"),
       "With the shear-induced pressure: how a cell at the surface of a "
-      "packing, partly filled as the surface passes through it, reads the "
-      "closures of p_ss. 'packed part': its grains form a packing of solid "
-      "fraction phi_e = phi + s (phi_below - phi)^+, s = clamp(1 - "
-      "phi_above/phi, 0, 1) (phi of the face neighbours below and above "
-      "along gravity) over part of the cell: p_inf is that of phi_e, and the "
-      "viscous number (of the frictional viscosity and of the dilatancy law) "
-      "reads the packing's pressure p_c + w(phi_e) p_ss; the cell's solid "
-      "pressure stays p_c + w(phi) p_ss. Inside a packing phi_e = phi. 'cell "
-      "mean': phi_e = phi everywhere (a partly filled surface cell then "
-      "cannot carry its weight by its solid pressure; see doc/model.md).");
+      "packing, partly filled as the surface passes through it, reads p_ss. "
+      "'packed part': its grains form a packing of solid fraction phi_e = "
+      "phi + s (phi_below - phi)^+, s = clamp(1 - phi_above/phi, 0, 1) (phi "
+      "of the face neighbours below and above along gravity), which fills "
+      "the part f = phi/phi_e of the cell. p_inf is that of phi_e; the "
+      "pressure of the packing, p_c + w(phi_e) g(f) p_ss, is the one of its "
+      "viscous number (frictional viscosity and dilatancy law); the cell's "
+      "mean solid pressure is p_c + f w(phi_e) g(f) p_ss (g: 'Granular "
+      "rheology/Surface cell fill threshold'). Inside a packing phi_e = phi "
+      "and both are p_c + w(phi) p_ss. 'cell mean': phi_e = phi everywhere "
+      "(a partly filled surface cell then cannot carry its weight by its "
+      "solid pressure; see doc/model.md).");
     prm.leave_subsection();
   }
 
@@ -211,8 +213,11 @@ namespace dilatant
             shear_rate,
             physics::packing_solid_pressure(law, phi_K, phi_pl, shear_pressure(i), phi_e));
           // Below the network fraction both fields only move with the
-          // grains (see 'Granular network solid fraction').
+          // grains (see 'Granular network solid fraction'); p_ss also in a
+          // trace of grains above a packing (fill below the threshold).
           const bool network = phi_K > law.network_solid_fraction;
+          const bool packing_network =
+            physics::shear_pressure_weight(law, phi_K, phi_e) > 0;
           if (dilatancy)
             {
               const double delta = physics::dilatancy_coefficient(
@@ -242,7 +247,7 @@ namespace dilatant
             {
               const double p_inf = physics::stationary_shear_pressure(
                 law, fluid_dynamic_viscosity, shear_rate, phi_e);
-              next_ss[i] = network ?
+              next_ss[i] = packing_network ?
                              physics::relaxed_shear_pressure(law,
                                                              shear_pressure(i),
                                                              p_inf,

@@ -572,9 +572,10 @@ namespace dilatant
         Assert(state.granular != nullptr, ExcInternalError());
         std::vector<types::global_dof_index> index(1);
         // phi, phi_pl and p_ss of a cell.
+        // phi_e: the solid fraction of the packing in a surface cell.
         struct Packing
         {
-          double phi, phi_pl, p_ss;
+          double phi, phi_pl, p_ss, phi_e;
         };
         const auto value = [&](const auto &some_cell) {
           some_cell->get_dof_indices(index);
@@ -582,17 +583,18 @@ namespace dilatant
           const double phi = std::max(double((*state.solid_fraction)[i]), 0.);
           return Packing{phi,
                          state.granular->plastic_fraction(i),
-                         state.granular->shear_pressure(i)};
+                         state.granular->shear_pressure(i),
+                         state.granular->packed_fraction(i, phi)};
         };
         const auto bulk_viscosity = [&](const Packing &k) {
           return step_size * k.phi *
                  physics::contact_pressure_derivative(law, k.phi, k.phi_pl);
         };
-        // The solid pressure p_c + w p_ss at the start of the step (w the
-        // network weight; the sources keep p_ss at 0 where the grains form
-        // no network).
+        // The solid pressure p_c + W p_ss at the start of the step (W the
+        // network weight, times the fill in a surface cell; the sources
+        // keep p_ss at 0 where the grains form no network).
         const auto pressure = [&](const Packing &k) {
-          return physics::solid_pressure(law, k.phi, k.phi_pl, k.p_ss);
+          return physics::solid_pressure(law, k.phi, k.phi_pl, k.p_ss, k.phi_e);
         };
         // Passes after the first linearise about the state the last pass
         // ended with: p_c(phi^k) + zeta mean div u_s^k is the start value.
@@ -614,13 +616,8 @@ namespace dilatant
         const Packing own = value(phi_cell);
         const double  p_c = pressure(own);
         // The viscous number reads the pressure of the cell's packing.
-        phi_cell->get_dof_indices(index);
         packing_pressure_excess =
-          physics::packing_solid_pressure(law,
-                                          own.phi,
-                                          own.phi_pl,
-                                          own.p_ss,
-                                          state.granular->packed_fraction(index[0], own.phi)) -
+          physics::packing_solid_pressure(law, own.phi, own.phi_pl, own.p_ss, own.phi_e) -
           p_c;
         c.contact_bulk_viscosity = bulk_viscosity(own);
 

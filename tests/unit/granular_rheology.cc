@@ -122,12 +122,28 @@ main()
         {{0, 0.57, 0}}})
     std::cout << ' ' << packed_solid_fraction(phi, below, above);
   std::cout << '\n';
-  // The cell at phi 0.36 without contacts (phi_pl 0.625), p_ss 0.68 Pa:
-  // its mean p_s = w(0.36) p_ss = 0.6 * 0.68 = 0.408 Pa; its packing's at
-  // phi_e 0.57, w = 1: 0.68 Pa; at phi_e = phi: 0.408 Pa again.
-  std::cout << "surface cell p_s: " << solid_pressure(r, 0.36, 0.625, 0.68)
+  // Weights of p_ss with fill f = phi/phi_e, threshold f_t = 0.05 (g(f) =
+  // clamp(f/f_t - 1, 0, 1)); (phi, phi_e):
+  //   (0.36, 0.57):     f = 0.631579, g = 1: packing weight w(0.57) = 1,
+  //                     cell weight 0.631579;
+  //   (0.04275, 0.57):  f = 0.075, g = 0.5: 0.5 and 0.0375;
+  //   (0.01, 0.36):     f = 0.0278 < f_t, a trace: 0 and 0;
+  //   (0.35, 0.35):     inside a packing, w(0.35) = 0.5: 0.5 and 0.5.
+  std::cout << "p_ss weights (packing, cell):";
+  for (const auto &[phi, packed] : {std::array<double, 2>{{0.36, 0.57}},
+                                    {{0.04275, 0.57}},
+                                    {{0.01, 0.36}},
+                                    {{0.35, 0.35}}})
+    std::cout << ' ' << packing_shear_pressure_weight(r, phi, packed) << ' '
+              << shear_pressure_weight(r, phi, packed) << ';';
+  std::cout << '\n';
+  // The cell at phi 0.36 without contacts (phi_pl 0.625), p_ss 0.68 Pa,
+  // phi_e 0.57: its mean p_s = 0.631579 * 0.68 = 0.429474 Pa, its
+  // packing's 0.68 Pa; read at its own phi (w(0.36) = 0.6): 0.408 Pa both.
+  std::cout << "surface cell p_s: " << solid_pressure(r, 0.36, 0.625, 0.68, 0.57)
             << " Pa, its packing's: "
             << packing_solid_pressure(r, 0.36, 0.625, 0.68, 0.57) << " Pa, at phi_e = phi: "
+            << solid_pressure(r, 0.36, 0.625, 0.68) << ", "
             << packing_solid_pressure(r, 0.36, 0.625, 0.68, 0.36) << " Pa\n";
 
   // Newton slope r = I mu'(I)/mu - |S|^2/(|S|^2 + lambda^2): at I = I_0 =

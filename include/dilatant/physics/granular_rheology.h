@@ -61,6 +61,12 @@ namespace dilatant
        * so that p_s has no jump where a cell crosses the network fraction.
        */
       double network_transition_width = 0.1;
+      /**
+       * Guard: a surface cell whose packing fills less than this part of
+       * it (phi / phi_e) holds only a trace of grains: its p_ss enters with
+       * a weight falling from the fill f at twice this to 0 at this.
+       */
+      double surface_fill_threshold = 0.1;
       /** Mixture viscosity: phi_max, and the floor of 1 - phi/phi_max. */
       double mixture_max_packing = 0.625;
       double mixture_guard       = 1e-2;
@@ -261,25 +267,76 @@ namespace dilatant
     }
 
     /**
-     * Solid pressure p_s = p_c(phi, phi_pl) + w(phi) p_ss of a cell (Pa),
-     * w the network weight: the one definition the flow and the sources use.
+     * The part f = phi / phi_e of a cell that its packing (solid fraction
+     * @p packed_fraction, phi_e) fills; 1 inside a packing (phi_e = phi).
      */
+    inline double
+    packing_fill(const double phi, const double packed_fraction)
+    {
+      return packed_fraction > phi ? std::max(phi, 0.) / packed_fraction : 1.;
+    }
+
+    /**
+     * Weight of p_ss in the pressure of the packing of a cell with fill f:
+     * w(phi_e) g(f), g(f) = clamp(f / f_t - 1, 0, 1) with f_t the surface
+     * fill threshold (a trace of grains above a packing has no p_ss).
+     * Inside a packing (phi_e = phi, f = 1) it is the network weight w(phi).
+     */
+    inline double
+    packing_shear_pressure_weight(const GranularRheology &r,
+                                  const double            phi,
+                                  const double            packed_fraction)
+    {
+      return network_weight(r, packed_fraction) *
+             std::clamp(packing_fill(phi, packed_fraction) / r.surface_fill_threshold - 1,
+                        0.,
+                        1.);
+    }
+
+    /**
+     * Weight of p_ss in the mean solid pressure of the cell: the packing's
+     * weight times the fill, f w(phi_e) g(f); w(phi) inside a packing.
+     */
+    inline double
+    shear_pressure_weight(const GranularRheology &r,
+                          const double            phi,
+                          const double            packed_fraction)
+    {
+      return packing_fill(phi, packed_fraction) *
+             packing_shear_pressure_weight(r, phi, packed_fraction);
+    }
+
+    /**
+     * Solid pressure p_s = p_c(phi, phi_pl) + W p_ss of a cell (Pa, its mean
+     * over the cell), W = shear_pressure_weight(phi, phi_e): the one
+     * definition the flow and the sources use. Without @p packed_fraction
+     * the cell is all packing, W = w(phi).
+     */
+    inline double
+    solid_pressure(const GranularRheology &r,
+                   const double            phi,
+                   const double            phi_pl,
+                   const double            shear_pressure,
+                   const double            packed_fraction)
+    {
+      return contact_pressure(r, phi, phi_pl) +
+             shear_pressure_weight(r, phi, packed_fraction) * shear_pressure;
+    }
+
     inline double
     solid_pressure(const GranularRheology &r,
                    const double            phi,
                    const double            phi_pl,
                    const double            shear_pressure)
     {
-      return contact_pressure(r, phi, phi_pl) + network_weight(r, phi) * shear_pressure;
+      return solid_pressure(r, phi, phi_pl, shear_pressure, phi);
     }
 
     /**
      * The solid pressure of the cell's packing (Pa), the one its viscous
-     * number reads: p_c(phi, phi_pl) + w(phi_e) p_ss, phi_e the solid
-     * fraction of the packing (packed_solid_fraction; phi_e = phi inside a
-     * packing, where this is the cell's p_s). In a partly filled surface
-     * cell w(phi) < w(phi_e): the cell's mean p_s is smaller than the
-     * pressure among its grains.
+     * number reads: p_c(phi, phi_pl) + w(phi_e) g(f) p_ss, the
+     * shear-induced part of the cell's mean over the part f that the
+     * packing fills. Inside a packing (f = 1) it is the cell's p_s.
      */
     inline double
     packing_solid_pressure(const GranularRheology &r,
@@ -289,7 +346,7 @@ namespace dilatant
                            const double            packed_fraction)
     {
       return contact_pressure(r, phi, phi_pl) +
-             network_weight(r, packed_fraction) * shear_pressure;
+             packing_shear_pressure_weight(r, phi, packed_fraction) * shear_pressure;
     }
 
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
