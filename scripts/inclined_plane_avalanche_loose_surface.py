@@ -2,9 +2,10 @@
 """The late pore pressure of the loose avalanche
 (prm/verification/inclined_plane_avalanche.prm at phi_pl,0 = 0.519, phi_o =
 0.561): runs it to the end time on 20, 40 (the scene's) and 80 rows of cells
-with the surface cells read as packed (the default 'Two-phase flow/Surface
-cell closures = packed part') and on 40 rows with all closures of the cell
-means ('cell mean'), two runs at a time, all at steps of up to 0.05 s;
+with the surface cells read as packed ('Two-phase flow/Surface cell
+closures = packed part') and on 40 rows with the closures of the cell
+means (the default, 'cell mean'), two runs at a time, all at steps of up to
+0.05 s;
 plots the basal excess pore pressure and the surface velocity
 against time and the final profiles of phi and u_s per row; prints the
 pressure and velocity at a few times and the state of the top rows at the
@@ -42,12 +43,13 @@ common = {
     "Time stepping/End time": "%g" % end_time,
     "Time stepping/Time step": 0.05,
     "Time stepping/Maximum step cuts": 8,
-    "Field output/Time between field output": "%g" % end_time,
+    "Field output/Time between field output": "%g" % min(100, end_time),
 }
+packed = {"Two-phase flow/Surface cell closures": "packed part"}
 variants = {
-    "20 rows": {"Geometry/Y repetitions": 20},
-    "40 rows": {},
-    "80 rows": {"Geometry/Y repetitions": 80},
+    "20 rows, packed part": dict(packed, **{"Geometry/Y repetitions": 20}),
+    "40 rows, packed part": dict(packed),
+    "80 rows, packed part": dict(packed, **{"Geometry/Y repetitions": 80}),
     "40 rows, cell mean": {
         "Two-phase flow/Surface cell closures": "cell mean"},
 }
@@ -103,9 +105,9 @@ ax_u.set_ylabel("u_s at y = 4.7 mm (mm/s)")
 ax_y.set_xlabel("phi per row of cells at the end")
 ax_y.set_ylabel("y (mm)")
 ax_y.set_ylim(4.0, 5.2)
-fig.suptitle(r"Loose avalanche ($\phi_o$ = 0.561): the late pore pressure on "
-             "three meshes (packed surface cells) and with closures of the "
-             "cell means")
+fig.suptitle(r"Loose avalanche ($\phi_o$ = 0.561): the late pore pressure with "
+             "the surface cell read as packed (three meshes) and with the "
+             "closures of its mean phi")
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)

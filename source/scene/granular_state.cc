@@ -35,8 +35,8 @@ namespace dilatant
                       "it is stored or computed.");
     prm.declare_entry(
       "Surface cell closures",
-      "packed part",
-      Patterns::Selection("packed part|cell mean"),
+      "cell mean",
+      Patterns::Selection("cell mean|packed part"),
       "With the shear-induced pressure: how a cell at the surface of a "
       "packing, partly filled as the surface passes through it, reads p_ss. "
       "'packed part': its grains form a packing of solid fraction phi_e = "
@@ -47,9 +47,11 @@ namespace dilatant
       "viscous number (frictional viscosity and dilatancy law); the cell's "
       "mean solid pressure is p_c + f w(phi_e) g(f) p_ss (g: 'Granular "
       "rheology/Surface cell fill threshold'). Inside a packing phi_e = phi "
-      "and both are p_c + w(phi) p_ss. 'cell mean': phi_e = phi everywhere "
-      "(a partly filled surface cell then cannot carry its weight by its "
-      "solid pressure; see doc/model.md).");
+      "and both are p_c + w(phi) p_ss. 'cell mean': phi_e = phi everywhere: "
+      "a partly filled surface cell cannot carry its weight by its solid "
+      "pressure. Experimental: 'packed part' lets the loose avalanche's "
+      "pore pressure drain to 0, but its dense layers stop in Newton within "
+      "a minute (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 

@@ -122,16 +122,16 @@ main()
         {{0, 0.57, 0}}})
     std::cout << ' ' << packed_solid_fraction(phi, below, above);
   std::cout << '\n';
-  // Weights of p_ss with fill f = phi/phi_e, threshold f_t = 0.05 (g(f) =
+  // Weights of p_ss with fill f = phi/phi_e, threshold f_t = 0.1 (g(f) =
   // clamp(f/f_t - 1, 0, 1)); (phi, phi_e):
   //   (0.36, 0.57):     f = 0.631579, g = 1: packing weight w(0.57) = 1,
   //                     cell weight 0.631579;
-  //   (0.04275, 0.57):  f = 0.075, g = 0.5: 0.5 and 0.0375;
+  //   (0.0855, 0.57):   f = 0.15, g = 0.5: 0.5 and 0.075;
   //   (0.01, 0.36):     f = 0.0278 < f_t, a trace: 0 and 0;
   //   (0.35, 0.35):     inside a packing, w(0.35) = 0.5: 0.5 and 0.5.
   std::cout << "p_ss weights (packing, cell):";
   for (const auto &[phi, packed] : {std::array<double, 2>{{0.36, 0.57}},
-                                    {{0.04275, 0.57}},
+                                    {{0.0855, 0.57}},
                                     {{0.01, 0.36}},
                                     {{0.35, 0.35}}})
     std::cout << ' ' << packing_shear_pressure_weight(r, phi, packed) << ' '

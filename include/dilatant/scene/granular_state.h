@@ -52,7 +52,7 @@ namespace dilatant
      * of a cell at the surface of a packing are those of its packed part
      * (physics::packed_solid_fraction); 'cell mean': of the cell's mean phi.
      */
-    bool packed_surface_cells = true;
+    bool packed_surface_cells = false;
 
     /**
      * The packed reading phi_e of every cell from the current phi of
