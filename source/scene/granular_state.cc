@@ -49,9 +49,9 @@ namespace dilatant
       "rheology/Surface cell fill threshold'). Inside a packing phi_e = phi "
       "and both are p_c + w(phi) p_ss. 'cell mean': phi_e = phi everywhere: "
       "a partly filled surface cell cannot carry its weight by its solid "
-      "pressure. Experimental: 'packed part' lets the loose avalanche's "
-      "pore pressure drain to 0, but its dense layers stop in Newton within "
-      "a minute (doc/model.md, 'Surface cells').");
+      "pressure. Experimental: 'packed part' drains the loose avalanche's "
+      "pore pressure on 20 rows but not on 40, and its dense layers stop in "
+      "Newton within a minute (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 
