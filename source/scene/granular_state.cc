@@ -50,8 +50,8 @@ namespace dilatant
       "and both are p_c + w(phi) p_ss. 'cell mean': phi_e = phi everywhere: "
       "a partly filled surface cell cannot carry its weight by its solid "
       "pressure. Experimental: 'packed part' drains the loose avalanche's "
-      "pore pressure on 20 rows but not on 40, and its dense layers stop in "
-      "Newton within a minute (doc/model.md, 'Surface cells').");
+      "pore pressure on 20 and 80 rows but not on 40, and its dense layers "
+      "stop in Newton within a minute (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 
