@@ -215,8 +215,8 @@ namespace dilatant
             shear_rate,
             physics::packing_solid_pressure(law, phi_K, phi_pl, shear_pressure(i), phi_e));
           // Below the network fraction both fields only move with the
-          // grains (see 'Granular network solid fraction'); p_ss also in a
-          // trace of grains above a packing (fill below the threshold).
+          // grains (see 'Granular network solid fraction'); p_ss is 0 also
+          // in a trace of grains above a packing (fill below the threshold).
           const bool network = phi_K > law.network_solid_fraction;
           const bool packing_network =
             physics::shear_pressure_weight(law, phi_K, phi_e) > 0;

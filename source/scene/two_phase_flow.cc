@@ -571,8 +571,8 @@ namespace dilatant
         const auto &law = *state.rheology;
         Assert(state.granular != nullptr, ExcInternalError());
         std::vector<types::global_dof_index> index(1);
-        // phi, phi_pl and p_ss of a cell.
-        // phi_e: the solid fraction of the packing in a surface cell.
+        // phi, phi_pl, p_ss of a cell and phi_e, the solid fraction of its
+        // packing (that of the packed part of a surface cell).
         struct Packing
         {
           double phi, phi_pl, p_ss, phi_e;

@@ -8,8 +8,8 @@
 #include <dilatant/physics/granular_rheology.h>
 #include <dilatant/physics/strain_rate.h>
 
-#include <iomanip>
 #include <array>
+#include <iomanip>
 #include <iostream>
 
 using namespace dilatant::physics;
@@ -127,11 +127,15 @@ main()
   //   (0.36, 0.57):     f = 0.631579, g = 1: packing weight w(0.57) = 1,
   //                     cell weight 0.631579;
   //   (0.0855, 0.57):   f = 0.15, g = 0.5: 0.5 and 0.075;
+  //   (0.114, 0.57):    f = 0.2 = 2 f_t, g = 1: 1 and 0.2;
+  //   (0.0456, 0.57):   f = 0.08 < f_t, g = 0: 0 and 0;
   //   (0.01, 0.36):     f = 0.0278 < f_t, a trace: 0 and 0;
   //   (0.35, 0.35):     inside a packing, w(0.35) = 0.5: 0.5 and 0.5.
   std::cout << "p_ss weights (packing, cell):";
   for (const auto &[phi, packed] : {std::array<double, 2>{{0.36, 0.57}},
                                     {{0.0855, 0.57}},
+                                    {{0.114, 0.57}},
+                                    {{0.0456, 0.57}},
                                     {{0.01, 0.36}},
                                     {{0.35, 0.35}}})
     std::cout << ' ' << packing_shear_pressure_weight(r, phi, packed) << ' '

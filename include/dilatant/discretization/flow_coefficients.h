@@ -113,8 +113,7 @@ namespace dilatant
      * where the neighbour's p_c enters if its grains touch, and 0 (the
      * surface of the packing) if not; wall faces have weight 0. See
      * doc/model.md, "Contact pressure".
-     */
-    /**
+     *
      * The column of the cell's own implicit change is sum_faces
      * upwind_ratio_f * flux_f(u) (mean div u_s above stands for it over
      * the cell volume). upwind_ratio_f = 1 makes it the cell-mean

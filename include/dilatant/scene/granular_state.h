@@ -48,9 +48,9 @@ namespace dilatant
     bool dilatancy              = false;
     bool shear_induced_pressure = false;
     /**
-     * 'Surface cell closures = packed part': p_inf and the viscous number
-     * of a cell at the surface of a packing are those of its packed part
-     * (physics::packed_solid_fraction); 'cell mean': of the cell's mean phi.
+     * 'Surface cell closures = packed part': a cell at the surface of a
+     * packing reads p_ss as its packed part (physics::packed_solid_fraction,
+     * physics::shear_pressure_weight); 'cell mean': at the cell's mean phi.
      */
     bool packed_surface_cells = false;
 
@@ -112,7 +112,7 @@ namespace dilatant
     /** Ghosted fields (empty when switched off). */
     dealii::TrilinosWrappers::MPI::Vector phi_pl;
     dealii::TrilinosWrappers::MPI::Vector p_ss;
-    /** phi_e per cell (ghosted; empty unless it differs from phi). */
+    /** phi_e per cell (ghosted; empty unless 'packed part' with p_ss). */
     dealii::TrilinosWrappers::MPI::Vector packed_solid_fraction;
 
   private:
