@@ -372,8 +372,9 @@ namespace dilatant
                   const auto &face = c.contact_faces[f];
                   const double neighbor_start =
                     face.neighbor_in_contact ? face.neighbor_pressure_start : 0.;
-                  g_start += face.gradient_weight * (neighbor_start - p_start);
-                  g_own += face.gradient_weight;
+                  const double own = face.own_pressure_enters ? 1. : 0.;
+                  g_start += face.gradient_weight * (neighbor_start - own * p_start);
+                  g_own += own * face.gradient_weight;
                 }
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 {

@@ -1,5 +1,6 @@
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/flow_system.h>
+#include <dilatant/discretization/packing_surface.h>
 #include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
 #include <dilatant/physics/strain_rate.h>
@@ -170,6 +171,29 @@ namespace dilatant
                         "settled bed, whose gradient balances the weight "
                         "normal to the bed, phi (rho_s - rho_f) g cos(theta), "
                         "at every point.");
+      prm.declare_entry("Surface cell pressure gradient",
+                        "face distance",
+                        Patterns::Selection("face distance|linear profile"),
+                        "With 'Solid pressure = contact pressure': how the "
+                        "solid-pressure gradient reconstructed in a cell "
+                        "reads a face neighbour that holds only the top of "
+                        "the cell's packing. 'face distance': a neighbour "
+                        "with solid pressure counts as a full cell (centre "
+                        "difference), one without as the surface of the "
+                        "packing at the shared face; the switch between the "
+                        "two jumps by a factor 2 as soon as the neighbour's "
+                        "pressure turns positive. 'linear profile': a "
+                        "neighbour with less than h_n/(2 h_n + h) of the "
+                        "cell's pressure (1/3 on a uniform mesh; h, h_n the "
+                        "widths of the cell and the neighbour along the "
+                        "axis) holds the surface inside it, where a pressure "
+                        "falling linearly to 0 gives both cell means; the "
+                        "neighbour's own gradient is then that of the "
+                        "packing over the part of it the packing fills. "
+                        "Continuous in the pressures, equal to the centre "
+                        "difference from that ratio on, and exact for a "
+                        "packing at rest (doc/model.md, \"Contact "
+                        "pressure\").");
       prm.declare_entry("Transport solid fraction",
                         "true",
                         Patterns::Bool(),
@@ -267,6 +291,8 @@ namespace dilatant
                     "convection needs inertia: set 'Inertia' to BDF1 or BDF2 "
                     "or 'Convection' to false");
       solid_pressure           = prm.get("Solid pressure");
+      linear_surface_gradient =
+        prm.get("Surface cell pressure gradient") == "linear profile";
       frictional_viscosity =
         prm.get("Solid viscosity model") == "granular rheology";
       newton = prm.get("Nonlinear scheme") == "Newton";
@@ -561,6 +587,9 @@ namespace dilatant
        * neighbours over their centre distance; towards a neighbour without
        * solid pressure the difference is taken over the distance to the
        * shared face, the surface of the packing; wall faces are left out.
+       * With 'linear profile' a neighbour with little pressure holds the
+       * surface inside it, and a cell with little pressure next to a
+       * packing takes that packing's gradient (packing_surface.h).
        * The cells must be rectangles (the tank meshes are).
        */
       void
@@ -667,6 +696,12 @@ namespace dilatant
         std::vector<unsigned int>   axis_of_face(n_faces, 0);
         std::vector<double>         length(n_faces, 0.);
         std::array<unsigned int, 3> count = {{0, 0, 0}};
+        // 'linear profile': per axis, the face towards the packing of which
+        // this cell holds only the top, its weight, and that packing's p_s.
+        constexpr unsigned int      none = numbers::invalid_unsigned_int;
+        std::array<unsigned int, 3> partial_face = {{none, none, none}};
+        std::array<double, 3>       partial_weight = {{0, 0, 0}};
+        std::array<double, 3>       packing_pressure = {{0, 0, 0}};
         for (const unsigned int f : phi_cell->face_indices())
           if (!phi_cell->at_boundary(f))
             {
@@ -674,32 +709,74 @@ namespace dilatant
               AssertThrow(!neighbor->has_children(),
                           ExcMessage("The contact pressure needs a mesh "
                                      "without hanging nodes."));
-              auto          &face  = c.contact_faces[f];
-              const Packing other = value(neighbor);
-              face.neighbor_in_contact = pressure(other) > 0;
-              const Tensor<1, dim> towards =
-                face.neighbor_in_contact ?
-                  neighbor->center() - phi_cell->center() :
-                  phi_cell->face(f)->center() - phi_cell->center();
-              if (face.neighbor_in_contact)
-                {
-                  face.neighbor_bulk_viscosity = bulk_viscosity(other);
-                  face.neighbor_pressure_start =
-                    pressure(other) +
-                    face.neighbor_bulk_viscosity * mean_divergence(neighbor);
-                }
+              auto                &face          = c.contact_faces[f];
+              const Packing        other         = value(neighbor);
+              const double         p_neighbor    = pressure(other);
+              const Tensor<1, dim> centre_offset = neighbor->center() - phi_cell->center();
+              const Tensor<1, dim> face_offset =
+                phi_cell->face(f)->center() - phi_cell->center();
               unsigned int axis = 0;
               for (unsigned int d = 1; d < dim; ++d)
-                if (std::abs(towards[d]) > std::abs(towards[axis]))
+                if (std::abs(centre_offset[d]) > std::abs(centre_offset[axis]))
                   axis = d;
               axis_of_face[f] = axis;
-              length[f]       = towards[axis];
               ++count[axis];
+              // Widths along the axis, and the side of the neighbour.
+              const double h_own      = 2 * std::abs(face_offset[axis]);
+              const double h_neighbor = 2 * std::abs(centre_offset[axis]) - h_own;
+              const double side       = centre_offset[axis] > 0 ? 1. : -1.;
+              const bool   linear     = flow.linear_surface_gradient;
+              if (p_neighbor <= 0)
+                // The surface of the packing at the shared face.
+                length[f] = face_offset[axis];
+              else if (linear &&
+                       p_neighbor <
+                         partial_cell_pressure_ratio(h_neighbor, h_own) * p_c)
+                // The surface inside the neighbour.
+                length[f] = side * (h_own / 2 + packing_depth_in_partial_cell(
+                                                  p_neighbor / p_c, h_neighbor, h_own));
+              else
+                {
+                  face.neighbor_in_contact     = true;
+                  face.neighbor_bulk_viscosity = bulk_viscosity(other);
+                  face.neighbor_pressure_start =
+                    p_neighbor +
+                    face.neighbor_bulk_viscosity * mean_divergence(neighbor);
+                  length[f] = centre_offset[axis];
+                  if (linear &&
+                      p_c < partial_cell_pressure_ratio(h_own, h_neighbor) * p_neighbor &&
+                      p_neighbor > packing_pressure[axis])
+                    {
+                      // This cell holds the top of the neighbour's packing,
+                      // to the depth a: its mean gradient is the packing's
+                      // G = p_n / (a + h_n / 2) over a of its width.
+                      const double a = packing_depth_in_partial_cell(p_c / p_neighbor,
+                                                                     h_own,
+                                                                     h_neighbor);
+                      partial_face[axis]     = f;
+                      partial_weight[axis]   = side * a / (h_own * (a + h_neighbor / 2));
+                      packing_pressure[axis] = p_neighbor;
+                    }
+                }
             }
         for (const unsigned int f : phi_cell->face_indices())
-          if (length[f] != 0)
-            c.contact_faces[f].gradient_weight[axis_of_face[f]] =
-              1. / (length[f] * count[axis_of_face[f]]);
+          {
+            auto              &face = c.contact_faces[f];
+            const unsigned int axis = axis_of_face[f];
+            if (partial_face[axis] != none)
+              {
+                // The axis's gradient is that of the packing alone.
+                if (f == partial_face[axis])
+                  {
+                    face.gradient_weight[axis] = partial_weight[axis];
+                    face.own_pressure_enters   = false;
+                  }
+                else
+                  face.neighbor_in_contact = false;
+              }
+            else if (length[f] != 0)
+              face.gradient_weight[axis] = 1. / (length[f] * count[axis]);
+          }
       }
 
       const TwoPhaseFlow<dim>                  &flow;

@@ -111,8 +111,11 @@ namespace dilatant
      * face neighbours, also implicit:
      *   g = sum_faces gradient_weight_f (p_c,neighbour - p_c),
      * where the neighbour's p_c enters if its grains touch, and 0 (the
-     * surface of the packing) if not; wall faces have weight 0. See
-     * doc/model.md, "Contact pressure".
+     * surface of the packing) if not; wall faces have weight 0. Where the
+     * cell holds only the top of its neighbour's packing ('Surface cell
+     * pressure gradient = linear profile') its own p_c does not enter that
+     * face's term (own_pressure_enters = false): g is then the neighbour's
+     * p_c times the weight. See doc/model.md, "Contact pressure".
      *
      * The column of the cell's own implicit change is sum_faces
      * upwind_ratio_f * flux_f(u) (mean div u_s above stands for it over
@@ -128,6 +131,7 @@ namespace dilatant
       double                 upwind_ratio = 1;
       dealii::Tensor<1, dim> gradient_weight; // 1/m
       bool                   neighbor_in_contact    = false;
+      bool                   own_pressure_enters    = true;
       double                 neighbor_pressure_start = 0;
       double                 neighbor_bulk_viscosity = 0;
     };

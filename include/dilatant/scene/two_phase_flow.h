@@ -111,6 +111,12 @@ namespace dilatant
     bool transport = true;
     /** "none", "lithostatic" or "contact pressure" (see the entry). */
     std::string solid_pressure = "none";
+    /**
+     * 'Surface cell pressure gradient = linear profile': the reconstructed
+     * solid-pressure gradient places the surface of a packing inside a
+     * partly filled neighbour (packing_surface.h).
+     */
+    bool linear_surface_gradient = false;
 
     bool
     uses_contact_pressure() const

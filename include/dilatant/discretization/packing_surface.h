@@ -1,0 +1,48 @@
+#ifndef dilatant_discretization_packing_surface_h
+#define dilatant_discretization_packing_surface_h
+
+#include <cmath>
+
+namespace dilatant
+{
+  /**
+   * Where the surface of a packing lies inside a partly filled cell, read
+   * from the mean solid pressures of two face neighbours along one axis:
+   * the partial cell (width h_partial) on the side of the surface, the full
+   * cell (width h_full) on the side of the packing, and a pressure that
+   * falls linearly, with gradient G, to 0 at the surface, a distance a past
+   * their shared face. The cell means are then
+   *   p_full = G (a + h_full / 2),   p_partial = G a^2 / (2 h_partial),
+   * exact for the linear pressure of a packing at rest under its weight.
+   * This is the 'linear profile' reading of 'Two-phase flow/Surface cell
+   * pressure gradient' (doc/model.md, "Contact pressure").
+   */
+
+  /**
+   * The largest ratio p_partial / p_full of the reading: the surface at
+   * the far face of the partial cell (a = h_partial). Above it the two
+   * cells are full and the centre difference is exact.
+   */
+  inline double
+  partial_cell_pressure_ratio(const double h_partial, const double h_full)
+  {
+    return h_partial / (2 * h_partial + h_full);
+  }
+
+  /**
+   * The depth a (m) of the packing inside the partial cell for the ratio
+   * r = p_partial / p_full, the positive root of
+   * a^2 - 2 r h_partial a - r h_partial h_full = 0: 0 at r = 0, h_partial at
+   * r = partial_cell_pressure_ratio(). It grows like sqrt(r) from 0.
+   */
+  inline double
+  packing_depth_in_partial_cell(const double pressure_ratio,
+                                const double h_partial,
+                                const double h_full)
+  {
+    const double r = pressure_ratio * h_partial;
+    return r + std::sqrt(r * r + r * h_full);
+  }
+} // namespace dilatant
+
+#endif

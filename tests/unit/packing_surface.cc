@@ -1,0 +1,64 @@
+// The 'linear profile' reading of a partly filled surface cell
+// (discretization/packing_surface.h) against hand values, and the
+// reconstructed gradients it gives on a packing whose pressure falls
+// linearly (G = 1 Pa/m, cells of width 1 m) to 0 inside the top cell.
+
+#include <dilatant/discretization/packing_surface.h>
+
+#include <iomanip>
+#include <iostream>
+
+using namespace dilatant;
+
+int
+main()
+{
+  std::cout << std::setprecision(6);
+  // Largest ratio: h_p / (2 h_p + h_f): 1/3 on a uniform mesh, 1/4 for a
+  // partial cell half as wide as the full one, 0.4 for twice as wide.
+  std::cout << "largest pressure ratio, widths 1 1: "
+            << partial_cell_pressure_ratio(1, 1)
+            << ", 1 2: " << partial_cell_pressure_ratio(1, 2)
+            << ", 2 1: " << partial_cell_pressure_ratio(2, 1) << '\n';
+  // Depth a = r h_p + sqrt((r h_p)^2 + r h_p h_f):
+  //   r 0: 0; r 1/8, widths 1 1: 1/8 + sqrt(1/64 + 1/8) = 1/8 + 3/8 = 0.5;
+  //   r 1/3: 1/3 + 2/3 = 1 (the far face); r 1/4, widths 1 2:
+  //   1/4 + sqrt(1/16 + 1/2) = 1; r 1/12: (1 + sqrt 13)/12 = 0.383796.
+  std::cout << "packing depth, r 0: " << packing_depth_in_partial_cell(0, 1, 1)
+            << ", r 1/8: " << packing_depth_in_partial_cell(1. / 8, 1, 1)
+            << ", r 1/3: " << packing_depth_in_partial_cell(1. / 3, 1, 1)
+            << ", r 1/4 widths 1 2: "
+            << packing_depth_in_partial_cell(1. / 4, 1, 2)
+            << ", r 1/12: " << packing_depth_in_partial_cell(1. / 12, 1, 1) << '\n';
+  // Inverse check: the means of the linear profile give back r.
+  const double a = packing_depth_in_partial_cell(1. / 12, 1, 1);
+  std::cout << "p_partial / p_full of that profile: " << (a * a / 2) / (a + 0.5)
+            << " (1/12 = " << 1. / 12 << ")\n";
+
+  // Packing of cells M, K (full) and L (top) along y, surface at a = 0.5
+  // inside L: p_M = 2, p_K = 1, p_L = a^2/2 = 0.125 (ratio 1/8 < 1/3).
+  // K: the mean of (p_K - p_M)/1 and -p_K/(1/2 + a): (-1 - 1)/2 = -1 = -G.
+  // L: -p_K a / (h_L (a + h_K/2)) = -0.5 = -G a / h_L, the mean gradient
+  // over L. With the centre differences ('face distance') K would read
+  // ((p_K - p_M) + (p_L - p_K))/2 = -0.9375, L -(p_K + p_L)/2 = -0.5625.
+  {
+    const double p_M = 2, p_K = 1, p_L = 0.125;
+    const double depth = packing_depth_in_partial_cell(p_L / p_K, 1, 1);
+    const double g_K   = ((p_K - p_M) - p_K / (0.5 + depth)) / 2;
+    const double g_L   = -p_K * depth / (1 * (depth + 0.5));
+    std::cout << "linear packing, surface in L at " << depth << ": g_K " << g_K
+              << ", g_L " << g_L << '\n';
+  }
+  // Continuity at the largest ratio: p_L = p_K / 3 (surface at L's top
+  // face) gives -p_K/(1/2 + 1) = -2/3 for K's face term, the centre
+  // difference p_L - p_K = -2/3; and for L -p_K/(1 + 1/2) = -2/3, the mean
+  // of (p_L - p_K) and -p_L/(1/2): (-2/3 - 2/3)/2 = -2/3.
+  {
+    const double p_K = 1, p_L = 1. / 3;
+    const double depth = packing_depth_in_partial_cell(p_L / p_K, 1, 1);
+    std::cout << "at the largest ratio: K's face term " << -p_K / (0.5 + depth)
+              << " (centre difference " << p_L - p_K << "), g_L "
+              << -p_K * depth / (depth + 0.5) << " (face-distance mean "
+              << ((p_L - p_K) - p_L / 0.5) / 2 << ")\n";
+  }
+}
