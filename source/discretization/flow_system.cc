@@ -372,7 +372,7 @@ namespace dilatant
                   const auto &face = c.contact_faces[f];
                   const double neighbor_start =
                     face.neighbor_in_contact ? face.neighbor_pressure_start : 0.;
-                  const double own = face.own_pressure_enters ? 1. : 0.;
+                  const double own = face.own_pressure_factor;
                   g_start += face.gradient_weight * (neighbor_start - own * p_start);
                   g_own += own * face.gradient_weight;
                 }

@@ -9,6 +9,8 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <algorithm>
+
 namespace dilatant
 {
   using namespace dealii;
@@ -759,23 +761,38 @@ namespace dilatant
                     }
                 }
             }
+        // The share of the packing's gradient in the axis's g: 1 where
+        // clear fluid lies beyond the cell (phi 0 on the side away from the
+        // packing, or the domain boundary), falling to 0 where that side
+        // is as full as the cell (then the cell is not the top and the
+        // centre differences hold), like s of the packed reading.
+        const auto surface_share = [&](const unsigned int towards_packing) {
+          const unsigned int beyond = towards_packing ^ 1; // the opposite face
+          double phi_beyond = 0;
+          if (!phi_cell->at_boundary(beyond))
+            phi_beyond = value(phi_cell->neighbor(beyond)).phi;
+          else if (phi_cell->has_periodic_neighbor(beyond))
+            phi_beyond = value(phi_cell->periodic_neighbor(beyond)).phi;
+          return std::clamp(1 - phi_beyond / own.phi, 0., 1.);
+        };
         for (const unsigned int f : phi_cell->face_indices())
           {
             auto              &face = c.contact_faces[f];
             const unsigned int axis = axis_of_face[f];
-            if (partial_face[axis] != none)
+            const double centre_weight = length[f] != 0 ? 1. / (length[f] * count[axis]) : 0.;
+            if (partial_face[axis] == none)
               {
-                // The axis's gradient is that of the packing alone.
-                if (f == partial_face[axis])
-                  {
-                    face.gradient_weight[axis] = partial_weight[axis];
-                    face.own_pressure_enters   = false;
-                  }
-                else
-                  face.neighbor_in_contact = false;
+                face.gradient_weight[axis] = centre_weight;
+                continue;
               }
-            else if (length[f] != 0)
-              face.gradient_weight[axis] = 1. / (length[f] * count[axis]);
+            const double share = surface_share(partial_face[axis]);
+            face.gradient_weight[axis] = (1 - share) * centre_weight;
+            if (f == partial_face[axis])
+              {
+                face.gradient_weight[axis] += share * partial_weight[axis];
+                face.own_pressure_factor =
+                  (1 - share) * centre_weight / face.gradient_weight[axis];
+              }
           }
       }
 

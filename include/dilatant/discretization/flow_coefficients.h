@@ -113,9 +113,11 @@ namespace dilatant
      * where the neighbour's p_c enters if its grains touch, and 0 (the
      * surface of the packing) if not; wall faces have weight 0. Where the
      * cell holds only the top of its neighbour's packing ('Surface cell
-     * pressure gradient = linear profile') its own p_c does not enter that
-     * face's term (own_pressure_enters = false): g is then the neighbour's
-     * p_c times the weight. See doc/model.md, "Contact pressure".
+     * pressure gradient = linear profile') its own p_c enters that face's
+     * term only in part:
+     *   g = sum_faces gradient_weight_f (p_c,neighbour - own_pressure_factor_f p_c),
+     * own_pressure_factor = 0 where the cell is all surface (clear fluid
+     * beyond it). See doc/model.md, "Contact pressure".
      *
      * The column of the cell's own implicit change is sum_faces
      * upwind_ratio_f * flux_f(u) (mean div u_s above stands for it over
@@ -131,7 +133,7 @@ namespace dilatant
       double                 upwind_ratio = 1;
       dealii::Tensor<1, dim> gradient_weight; // 1/m
       bool                   neighbor_in_contact    = false;
-      bool                   own_pressure_enters    = true;
+      double                 own_pressure_factor    = 1;
       double                 neighbor_pressure_start = 0;
       double                 neighbor_bulk_viscosity = 0;
     };
