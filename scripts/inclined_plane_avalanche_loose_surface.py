@@ -3,9 +3,9 @@
 (prm/verification/inclined_plane_avalanche.prm at phi_pl,0 = 0.519, phi_o =
 0.561): runs it to the end time on 20, 40 (the scene's) and 80 rows of cells
 with the surface cells read as packed ('Two-phase flow/Surface cell
-closures = packed part', with 'Surface cell pressure gradient = linear
-profile') and on 40 rows with the defaults ('cell mean', 'face
-distance'), two runs at a time, all at steps of up to 0.05 s;
+closures = packed part') and on 40 rows with the closures of the cell
+means (the default, 'cell mean'), two runs at a time, all at steps of up to
+0.05 s;
 plots the basal excess pore pressure and the surface velocity
 against time and the final profiles of phi and u_s per row; prints the
 pressure and velocity at a few times and the state of the top rows at the
@@ -45,12 +45,11 @@ common = {
     "Time stepping/Maximum step cuts": 8,
     "Field output/Time between field output": "%g" % min(100, end_time),
 }
-packed = {"Two-phase flow/Surface cell closures": "packed part",
-          "Two-phase flow/Surface cell pressure gradient": "linear profile"}
+packed = {"Two-phase flow/Surface cell closures": "packed part"}
 variants = {
-    "20 rows, packed part + linear profile": dict(packed, **{"Geometry/Y repetitions": 20}),
-    "40 rows, packed part + linear profile": dict(packed),
-    "80 rows, packed part + linear profile": dict(packed, **{"Geometry/Y repetitions": 80}),
+    "20 rows, packed part": dict(packed, **{"Geometry/Y repetitions": 20}),
+    "40 rows, packed part": dict(packed),
+    "80 rows, packed part": dict(packed, **{"Geometry/Y repetitions": 80}),
     "40 rows, cell mean": {
         "Two-phase flow/Surface cell closures": "cell mean"},
 }

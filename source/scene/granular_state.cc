@@ -11,63 +11,6 @@ namespace dilatant
 {
   using namespace dealii;
 
-  namespace
-  {
-    /**
-     * The faces of @p cell whose outward directions lie most nearly along
-     * and against @p unit_down: {below, above}; invalid_unsigned_int where
-     * no face points that way.
-     */
-    template <typename Cell, int dim>
-    std::pair<unsigned int, unsigned int>
-    vertical_faces(const Cell &cell, const Tensor<1, dim> &unit_down)
-    {
-      std::pair<unsigned int, unsigned int> faces = {numbers::invalid_unsigned_int,
-                                                     numbers::invalid_unsigned_int};
-      double lowest = 0, highest = 0;
-      for (const unsigned int f : cell->face_indices())
-        {
-          Tensor<1, dim> normal = cell->face(f)->center() - cell->center();
-          normal /= normal.norm();
-          const double along = normal * unit_down;
-          if (along > lowest)
-            {
-              lowest      = along;
-              faces.first = f;
-            }
-          if (along < highest)
-            {
-              highest      = along;
-              faces.second = f;
-            }
-        }
-      return faces;
-    }
-
-    /**
-     * @p base squeezed onto the part of the reference cell next to its face
-     * @p face (x_d = 0 for face 2d, x_d = 1 for 2d + 1) that fills the
-     * fraction @p fill of it: the packed part of a surface cell.
-     */
-    template <int dim>
-    Quadrature<dim>
-    packed_part_quadrature(const Quadrature<dim> &base,
-                           const unsigned int     face,
-                           const double           fill)
-    {
-      const unsigned int       d = face / 2;
-      std::vector<Point<dim>>  points = base.get_points();
-      std::vector<double>      weights = base.get_weights();
-      for (unsigned int q = 0; q < points.size(); ++q)
-        {
-          points[q][d] =
-            face % 2 == 0 ? fill * points[q][d] : 1 - fill * (1 - points[q][d]);
-          weights[q] *= fill;
-        }
-      return Quadrature<dim>(points, weights);
-    }
-  } // namespace
-
   template <int dim>
   void
   GranularState<dim>::declare_parameters(ParameterHandler &prm)
@@ -99,9 +42,7 @@ namespace dilatant
       "'packed part': its grains form a packing of solid fraction phi_e = "
       "phi + s (phi_below - phi)^+, s = clamp(1 - phi_above/phi, 0, 1) (phi "
       "of the face neighbours below and above along gravity), which fills "
-      "the part f = phi/phi_e of the cell next to its lower face and shears "
-      "as the top of that packing: |S| of its sources is the mean over that "
-      "part, at most the mean of the cell below. p_inf is that of phi_e; the "
+      "the part f = phi/phi_e of the cell. p_inf is that of phi_e; the "
       "pressure of the packing, p_c + w(phi_e) g(f) p_ss, is the one of its "
       "viscous number (frictional viscosity and dilatancy law); the cell's "
       "mean solid pressure is p_c + f w(phi_e) g(f) p_ss (g: 'Granular "
@@ -160,27 +101,37 @@ namespace dilatant
       return std::max(double(phi[index[0]]), 0.);
     };
     const Tensor<1, dim> unit_down = down / down.norm();
-    packing_direction              = unit_down;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           const double phi_K = value(cell);
-          // phi of the face neighbours most nearly below and above the
-          // cell; a cell without one (a wall, the domain boundary, a refined
+          // The face neighbours most nearly below and above the cell; a
+          // cell without one (a wall, the domain boundary, a refined
           // neighbour) keeps its own phi.
-          const auto neighbor_fraction = [&](const unsigned int f) {
-            if (f == numbers::invalid_unsigned_int)
-              return -1.;
-            if (!cell->at_boundary(f))
-              return cell->neighbor(f)->has_children() ? -1. : value(cell->neighbor(f));
-            if (cell->has_periodic_neighbor(f) &&
-                !cell->periodic_neighbor(f)->has_children())
-              return value(cell->periodic_neighbor(f));
-            return -1.;
-          };
-          const auto   faces     = vertical_faces(cell, unit_down);
-          const double phi_below = neighbor_fraction(faces.first);
-          const double phi_above = neighbor_fraction(faces.second);
+          double       lowest = 0, highest = 0;
+          double       phi_below = -1, phi_above = -1;
+          for (const unsigned int f : cell->face_indices())
+            {
+              Tensor<1, dim> normal = cell->face(f)->center() - cell->center();
+              normal /= normal.norm();
+              const double along = normal * unit_down;
+              double       phi_L = -1;
+              if (!cell->at_boundary(f) && !cell->neighbor(f)->has_children())
+                phi_L = value(cell->neighbor(f));
+              else if (cell->at_boundary(f) && cell->has_periodic_neighbor(f) &&
+                       !cell->periodic_neighbor(f)->has_children())
+                phi_L = value(cell->periodic_neighbor(f));
+              if (along > lowest)
+                {
+                  lowest    = along;
+                  phi_below = phi_L;
+                }
+              if (along < highest)
+                {
+                  highest   = along;
+                  phi_above = phi_L;
+                }
+            }
           cell->get_dof_indices(index);
           packed[index[0]] =
             phi_below < 0 || phi_above < 0 ?
@@ -243,45 +194,21 @@ namespace dilatant
         {
           cell->get_dof_indices(index);
           const auto i = index[0];
-          // Mean of |S| = sqrt(2 S:S), S the 3-D deviator, over the cell.
-          const auto mean_shear = [&](FEValues<dim> &fe_values, const auto &some_cell) {
-            fe_values.reinit(dof_cell<dim>(some_cell, flow_dofs));
-            fe_values[solid].get_function_symmetric_gradients(flow, e);
-            double integral = 0, volume = 0;
-            for (unsigned int q = 0; q < e.size(); ++q)
-              {
-                integral += physics::shear_rate(e[q]) * fe_values.JxW(q);
-                volume += fe_values.JxW(q);
-              }
-            return integral / volume;
-          };
-          double shear_rate = mean_shear(values, cell);
+          values.reinit(dof_cell<dim>(cell, flow_dofs));
+          values[solid].get_function_symmetric_gradients(flow, e);
+          // Cell mean of |S| = sqrt(2 S:S), S the 3-D deviator.
+          double shear_rate = 0, volume = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              shear_rate += physics::shear_rate(e[q]) * values.JxW(q);
+              volume += values.JxW(q);
+            }
+          shear_rate /= volume;
 
           const double phi_K  = std::max(double(phi[i]), 0.);
           const double phi_pl = plastic_fraction(i);
           // I_v of the cell's packing (the packed part of a surface cell).
           const double phi_e = packed_fraction(i, phi_K);
-          // The packed part of a surface cell is the top of the packing
-          // below: it fills phi/phi_e of the cell next to its lower face
-          // (the rest is clear fluid, whose shear is not the grains'), and
-          // it shears no faster than the cell below (at a free surface the
-          // shear rate of the packing falls to 0).
-          if (phi_K > 0 && phi_e > phi_K)
-            {
-              const unsigned int below = vertical_faces(cell, packing_direction).first;
-              if (below != numbers::invalid_unsigned_int)
-                {
-                  FEValues<dim> packed_part(flow_dofs.get_fe(),
-                                            packed_part_quadrature(quadrature,
-                                                                   below,
-                                                                   phi_K / phi_e),
-                                            update_gradients | update_JxW_values);
-                  shear_rate = mean_shear(packed_part, cell);
-                  if (!cell->at_boundary(below) && !cell->neighbor(below)->has_children())
-                    shear_rate =
-                      std::min(shear_rate, mean_shear(values, cell->neighbor(below)));
-                }
-            }
           const double I     = physics::viscous_number(
             law,
             fluid_dynamic_viscosity,

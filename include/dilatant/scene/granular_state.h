@@ -117,8 +117,6 @@ namespace dilatant
 
   private:
     double uniform_plastic_fraction = 0;
-    /** The unit vector of gravity at the last update_surface_packing(). */
-    dealii::Tensor<1, dim> packing_direction;
   };
 } // namespace dilatant
 
