@@ -9,8 +9,6 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 
-#include <algorithm>
-
 namespace dilatant
 {
   using namespace dealii;
@@ -756,7 +754,8 @@ namespace dilatant
                                                                      h_own,
                                                                      h_neighbor);
                       partial_face[axis]     = f;
-                      partial_weight[axis]   = side * a / (h_own * (a + h_neighbor / 2));
+                      partial_weight[axis] =
+                        side * partial_cell_gradient_weight(a, h_own, h_neighbor);
                       packing_pressure[axis] = p_neighbor;
                     }
                 }
@@ -773,7 +772,7 @@ namespace dilatant
             phi_beyond = value(phi_cell->neighbor(beyond)).phi;
           else if (phi_cell->has_periodic_neighbor(beyond))
             phi_beyond = value(phi_cell->periodic_neighbor(beyond)).phi;
-          return std::clamp(1 - phi_beyond / own.phi, 0., 1.);
+          return partial_cell_surface_share(phi_beyond, own.phi);
         };
         for (const unsigned int f : phi_cell->face_indices())
           {

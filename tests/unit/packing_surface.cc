@@ -45,7 +45,7 @@ main()
     const double p_M = 2, p_K = 1, p_L = 0.125;
     const double depth = packing_depth_in_partial_cell(p_L / p_K, 1, 1);
     const double g_K   = ((p_K - p_M) - p_K / (0.5 + depth)) / 2;
-    const double g_L   = -p_K * depth / (1 * (depth + 0.5));
+    const double g_L   = -p_K * partial_cell_gradient_weight(depth, 1, 1);
     std::cout << "linear packing, surface in L at " << depth << ": g_K " << g_K
               << ", g_L " << g_L << '\n';
   }
@@ -58,7 +58,20 @@ main()
     const double depth = packing_depth_in_partial_cell(p_L / p_K, 1, 1);
     std::cout << "at the largest ratio: K's face term " << -p_K / (0.5 + depth)
               << " (centre difference " << p_L - p_K << "), g_L "
-              << -p_K * depth / (depth + 0.5) << " (face-distance mean "
-              << ((p_L - p_K) - p_L / 0.5) / 2 << ")\n";
+              << -p_K * partial_cell_gradient_weight(depth, 1, 1)
+              << " (face-distance mean " << ((p_L - p_K) - p_L / 0.5) / 2 << ")\n";
   }
+  // Weight a / (h_p (a + h_f/2)) for a partial cell half as wide as the
+  // full one, surface at its far face (a = h_p = 1, h_f = 2): 1/(1 + 1) = 0.5.
+  std::cout << "gradient weight, depth 1, widths 1 2: "
+            << partial_cell_gradient_weight(1, 1, 2) << '\n';
+  // Share of the packing's gradient, 1 - phi_beyond/phi clamped to [0, 1]:
+  // clear fluid beyond 1; half as full 0.5; as full 0; fuller (clamped) 0;
+  // an empty cell 0.
+  std::cout << "surface share, phi 0.4, beyond 0: "
+            << partial_cell_surface_share(0, 0.4)
+            << ", beyond 0.2: " << partial_cell_surface_share(0.2, 0.4)
+            << ", beyond 0.4: " << partial_cell_surface_share(0.4, 0.4)
+            << ", beyond 0.5: " << partial_cell_surface_share(0.5, 0.4)
+            << ", phi 0: " << partial_cell_surface_share(0.1, 0) << '\n';
 }

@@ -43,6 +43,35 @@ namespace dilatant
     const double r = pressure_ratio * h_partial;
     return r + std::sqrt(r * r + r * h_full);
   }
+
+  /**
+   * The packing's gradient over the whole partial cell per unit pressure
+   * of the full cell (1/m): G a / h_partial with G = p_full / (a + h_full/2),
+   * the mean of a gradient G that acts over the depth a only.
+   */
+  inline double
+  partial_cell_gradient_weight(const double depth,
+                               const double h_partial,
+                               const double h_full)
+  {
+    return depth / (h_partial * (depth + h_full / 2));
+  }
+
+  /**
+   * The share of the packing's gradient in the gradient of a partial cell
+   * of solid fraction @p phi whose neighbour beyond it, away from the
+   * packing, holds @p phi_beyond: 1 - phi_beyond/phi clamped to [0, 1]; 1
+   * under clear fluid, 0 where the far side is as full as the cell (the
+   * cell then is no surface).
+   */
+  inline double
+  partial_cell_surface_share(const double phi_beyond, const double phi)
+  {
+    if (phi <= 0)
+      return 0;
+    const double share = 1 - phi_beyond / phi;
+    return share < 0 ? 0. : (share > 1 ? 1. : share);
+  }
 } // namespace dilatant
 
 #endif
