@@ -189,11 +189,16 @@ namespace dilatant
                         "axis) holds the surface inside it, where a pressure "
                         "falling linearly to 0 gives both cell means; the "
                         "neighbour's own gradient is then that of the "
-                        "packing over the part of it the packing fills. "
-                        "Continuous in the pressures, equal to the centre "
-                        "difference from that ratio on, and exact for a "
-                        "packing at rest (doc/model.md, \"Contact "
-                        "pressure\").");
+                        "packing over the part of it the packing fills, in "
+                        "the share 1 - phi_beyond/phi_n (phi_beyond of its "
+                        "neighbour on the far side), the rest its centre "
+                        "differences. Continuous in the pressures, equal to "
+                        "the centre difference from that ratio on, and "
+                        "exact for a packing at rest. Experimental: it "
+                        "changes neither the loose avalanche's late pore "
+                        "pressure nor, with 'Surface cell closures = packed "
+                        "part', the Newton failures of the dense ones "
+                        "(doc/model.md, \"Contact pressure\").");
       prm.declare_entry("Transport solid fraction",
                         "true",
                         Patterns::Bool(),
