@@ -779,23 +779,21 @@ namespace dilatant
             phi_beyond = value(phi_cell->periodic_neighbor(beyond)).phi;
           return partial_cell_surface_share(phi_beyond, own.phi);
         };
+        std::array<double, 3> share = {{0, 0, 0}};
+        for (unsigned int d = 0; d < dim; ++d)
+          if (partial_face[d] != none)
+            share[d] = surface_share(partial_face[d]);
         for (const unsigned int f : phi_cell->face_indices())
           {
             auto              &face = c.contact_faces[f];
             const unsigned int axis = axis_of_face[f];
             const double centre_weight = length[f] != 0 ? 1. / (length[f] * count[axis]) : 0.;
-            if (partial_face[axis] == none)
-              {
-                face.gradient_weight[axis] = centre_weight;
-                continue;
-              }
-            const double share = surface_share(partial_face[axis]);
-            face.gradient_weight[axis] = (1 - share) * centre_weight;
+            face.gradient_weight[axis] = (1 - share[axis]) * centre_weight;
             if (f == partial_face[axis])
               {
-                face.gradient_weight[axis] += share * partial_weight[axis];
+                face.gradient_weight[axis] += share[axis] * partial_weight[axis];
                 face.own_pressure_factor =
-                  (1 - share) * centre_weight / face.gradient_weight[axis];
+                  (1 - share[axis]) * centre_weight / face.gradient_weight[axis];
               }
           }
       }
