@@ -235,6 +235,7 @@ namespace dilatant
     state.previous_pass    = previous_pass;
 
     const bool block_preconditioner = flow_solver.needs_block_preconditioner();
+    TrilinosWrappers::MPI::Vector last_iterate;
     const std::vector<std::vector<bool>> constant_modes =
       block_preconditioner ? flow_system.constant_modes() :
                              std::vector<std::vector<bool>>();
@@ -242,6 +243,15 @@ namespace dilatant
     FlowStepReport report;
     report.solved = true;
     const unsigned int max_iterations = two_phase_flow.max_nonlinear_iterations;
+    const std::string  scheme =
+      two_phase_flow.frictional_viscosity && two_phase_flow.newton ? "Newton" : "Picard";
+    // Iterations from the current iterate, each update scaled by damping
+    // while the relative residual is above damped_residual: whether they
+    // converged within max_iterations; if not, why in failure.
+    const auto iterate_flow = [&](const double damping,
+                                  const double damped_residual,
+                                  std::string &failure) {
+    double relative_residual = 1;
     for (unsigned int k = 0;; ++k)
       {
         // Coefficients that do not depend on the velocities need one solve.
@@ -267,22 +277,23 @@ namespace dilatant
             constraints.set_zero(Au);
             constraints.set_zero(b_free);
             const double scale = std::max(b_free.l2_norm(), Au.l2_norm());
+            relative_residual = residual.l2_norm() / scale;
             if (residual.l2_norm() <= two_phase_flow.nonlinear_tolerance * scale)
               break;
             if (k == max_iterations)
-              throw std::runtime_error(
-                std::string("the ") +
-                (two_phase_flow.frictional_viscosity && two_phase_flow.newton ?
-                   "Newton" :
-                   "Picard") +
-                " iterations of the flow at t = " +
-                format_number(time) + " s did not converge in " +
-                std::to_string(max_iterations) +
-                " iterations (relative residual " +
-                format_number(residual.l2_norm() / scale) +
-                "); see 'Two-phase flow/Maximum nonlinear iterations'.");
+              {
+                failure = "the " + scheme + " iterations of the flow at t = " +
+                          format_number(time) + " s did not converge in " +
+                          std::to_string(max_iterations) +
+                          " iterations (relative residual " +
+                          format_number(relative_residual) + ")";
+                return false;
+              }
           }
 
+        const bool damped = damping < 1 && relative_residual > damped_residual;
+        if (damped)
+          last_iterate = iterate;
         const SolverReport solve = flow_solver.solve(
           A,
           iterate,
@@ -290,6 +301,8 @@ namespace dilatant
           block_preconditioner ? &flow_system.get_block_preconditioner() :
                                  nullptr,
           constant_modes);
+        if (damped)
+          iterate.sadd(damping, 1 - damping, last_iterate);
         constraints.distribute(iterate);
         ghosted_iterate = iterate;
         ++report.nonlinear_iterations;
@@ -297,10 +310,36 @@ namespace dilatant
         report.factorizations += solve.factorised ? 1 : 0;
         report.solver = solve.solver;
         if (!std::isfinite(iterate.l2_norm()))
-          throw std::runtime_error("the flow solution at t = " +
-                                   format_number(time) +
-                                   " s is not finite.");
+          {
+            failure = "the flow solution at t = " + format_number(time) +
+                      " s is not finite";
+            return false;
+          }
       }
+    return true;
+    };
+
+    const TrilinosWrappers::MPI::Vector first_iterate = iterate;
+    std::string failure;
+    bool        converged = iterate_flow(1., 0., failure);
+    // The restart is for the plastic law (a frictional viscosity).
+    const double damping = two_phase_flow.restart_damping;
+    if (!converged && damping < 1 && two_phase_flow.frictional_viscosity)
+      {
+        iterate         = first_iterate;
+        ghosted_iterate = iterate;
+        std::string restart_failure;
+        converged = iterate_flow(damping,
+                                 two_phase_flow.restart_damping_residual,
+                                 restart_failure);
+        report.restarted = true;
+        failure += ", nor when restarted with damped updates: " + restart_failure;
+      }
+    if (!converged)
+      throw std::runtime_error(failure +
+                               "; see 'Two-phase flow/Maximum nonlinear "
+                               "iterations'" +
+                               (report.restarted ? " and 'Restart damping'." : "."));
 
     flow_solution = iterate;
     return report;
@@ -636,8 +675,10 @@ namespace dilatant
             << flow.solver;
         if (flow.solver != "MUMPS")
           log << " " << flow.linear_iterations << " iterations";
-        log << ", " << flow.factorizations << " factorizations"
-            << std::scientific << std::setprecision(4)
+        log << ", " << flow.factorizations << " factorizations";
+        if (flow.restarted)
+          log << " (restarted with damped updates)";
+        log << std::scientific << std::setprecision(4)
             << "; max |u_s| = " << speeds.solid
             << " m/s, max |u_f| = " << speeds.fluid << " m/s"
             << std::defaultfloat << std::endl;
@@ -847,6 +888,7 @@ namespace dilatant
                         flow.nonlinear_iterations += pass_report.nonlinear_iterations;
                         flow.linear_iterations += pass_report.linear_iterations;
                         flow.factorizations += pass_report.factorizations;
+                        flow.restarted = flow.restarted || pass_report.restarted;
                       }
                     flow.coupling_passes = pass;
                     if (!two_phase_flow.transport)

@@ -69,6 +69,8 @@ namespace dilatant
       unsigned int linear_iterations    = 0;
       unsigned int factorizations       = 0;
       std::string  solver;
+      /** Whether the iterations were restarted with damped updates. */
+      bool restarted = false;
       /** Flow and transport passes of the step, and the last change. */
       unsigned int coupling_passes = 1;
       double       coupling_change = 0;
