@@ -539,7 +539,7 @@ namespace dilatant
                     c.solid_strain_rate[q]     = strain_rate[q];
                     c.solid_viscosity_pressure_slope[q] =
                       physics::frictional_viscosity_pressure_derivative(
-                        law, I, friction, nu, packing_pressure, shear_rate);
+                        law, I, friction, nu, solid_pressure, packing_pressure, shear_rate);
                   }
               }
             else

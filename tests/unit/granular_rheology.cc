@@ -193,6 +193,30 @@ main()
               << '\n';
   }
 
+  // In a partly filled surface cell I_v reads the packing's pressure p_e =
+  // p_s + e (e fixed): at I = I_0 from p_e = 10 Pa with p_s = 5 Pa, |S| = 1:
+  // 0.595 - 0.085 * 5 / 10 = 0.5525 s; and against a central difference of
+  // rho_s nu_s(mu(I_v(p_s + e)), p_s) at |S| = 0.05, p_s = 4, e = 6 Pa (the
+  // I_v term scaled by p_s / p_e = 0.4, I_v as at 10 Pa above: (0.430074 - 0.4 *
+  // 0.004998) / 0.05 = 8.56148 s).
+  std::cout << "Pressure derivative, p_s 5, packing 10: "
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 5, 10, 1)
+            << '\n';
+  {
+    const double rho_s = 2500, S = 0.05, p = 4, e = 6, dp = 1e-4;
+    const auto   eta   = [&](const double q) {
+      const double I = viscous_number(r, eta_f, S, q + e);
+      return rho_s * solid_kinematic_viscosity(r, friction_coefficient(r, I), q, S, rho_s);
+    };
+    const double I  = viscous_number(r, eta_f, S, p + e);
+    const double mu = friction_coefficient(r, I);
+    std::cout << "Pressure derivative at |S| 0.05, p_s 4, packing 10: "
+              << frictional_viscosity_pressure_derivative(
+                   r, I, mu, solid_kinematic_viscosity(r, mu, p, S, rho_s), p, p + e, S)
+              << ", central difference: " << (eta(p + dp) - eta(p - dp)) / (2 * dp)
+              << '\n';
+  }
+
   // |S| = sqrt(2 S:S), S the 3-D deviator of e: simple shear u = (2 y, 0)
   // (e_xy = 1): 2 = gamma; plane compaction e_yy = -1: S:S = 1 - 1/3,
   // |S| = sqrt(4/3) = 1.1547.

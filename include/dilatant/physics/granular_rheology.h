@@ -211,12 +211,36 @@ namespace dilatant
 
     /**
      * d eta_s / d p_s (s) of the frictional viscosity eta_s = rho_s nu_s at
-     * fixed |S|, for its Newton linearisation in the solid pressure:
-     *   (mu - I_v mu'(I_v)) / sqrt(|S|^2 + lambda_r^2),
-     * without the I_v term where p_s is below the viscous-number floor (I_v
-     * does not depend on p_s there); 0 where p_s <= 0 (clamped) or nu_s is
-     * at its cap.
+     * fixed |S|, for its Newton linearisation in the solid pressure p_s of
+     * the cell, with I_v read at the pressure of the cell's packing
+     * p_e = p_s + (p_e - p_s) (p_e = p_s except in a partly filled surface
+     * cell; the difference does not depend on the velocities):
+     *   (mu - I_v mu'(I_v) p_s / p_e) / sqrt(|S|^2 + lambda_r^2),
+     * mu' = dmu I_0 / (I_0 + I_v)^2, without the I_v term where p_e is
+     * below the viscous-number floor (I_v does not depend on p_s there); 0
+     * where p_s <= 0 (clamped) or nu_s is at its cap.
      */
+    inline double
+    frictional_viscosity_pressure_derivative(const GranularRheology &r,
+                                             const double            viscous_number,
+                                             const double            friction,
+                                             const double            kinematic_viscosity,
+                                             const double            solid_pressure,
+                                             const double            packing_pressure,
+                                             const double            shear_rate)
+    {
+      if (kinematic_viscosity >= r.max_solid_viscosity || solid_pressure <= 0)
+        return 0;
+      const double slope = friction_coefficient_derivative(r, viscous_number);
+      const double lambda = r.shear_rate_regularization;
+      const double d_stress =
+        packing_pressure > r.pressure_floor ?
+          friction - viscous_number * slope * solid_pressure / packing_pressure :
+          friction;
+      return d_stress / std::sqrt(shear_rate * shear_rate + lambda * lambda);
+    }
+
+    /** The same inside a packing (p_e = p_s). */
     inline double
     frictional_viscosity_pressure_derivative(const GranularRheology &r,
                                              const double            viscous_number,
@@ -225,14 +249,13 @@ namespace dilatant
                                              const double            solid_pressure,
                                              const double            shear_rate)
     {
-      if (kinematic_viscosity >= r.max_solid_viscosity || solid_pressure <= 0)
-        return 0;
-      const double slope = friction_coefficient_derivative(r, viscous_number);
-      const double lambda = r.shear_rate_regularization;
-      const double d_stress =
-        solid_pressure > r.pressure_floor ? friction - viscous_number * slope :
-                                            friction;
-      return d_stress / std::sqrt(shear_rate * shear_rate + lambda * lambda);
+      return frictional_viscosity_pressure_derivative(r,
+                                                      viscous_number,
+                                                      friction,
+                                                      kinematic_viscosity,
+                                                      solid_pressure,
+                                                      solid_pressure,
+                                                      shear_rate);
     }
 
     /**
