@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""The submerged avalanche (prm/verification/inclined_plane_avalanche.prm)
+against measured time series of the surface velocity and the basal excess
+pore pressure for several initial packings phi_0 (Pailha, Nicolas &
+Pouliquen 2008, Phys. Fluids 20, 111701; h = 4.9 mm, 25 degrees).
+
+The measurements are not part of this repository. The script reads a
+directory that holds, per packing phi_0 = 0.XYZ, the files
+  v_t_exp_XYZ.txt   time (s) <tab> surface velocity (mm/s)
+  p_t_exp_XYZ.txt   time (s) <tab> basal excess pore pressure (Pa)
+each with one header line (the layout of the digitised series that SedFoam
+distributes in tutorials/Py/DATA/ExperimentalDataPailha2008).
+
+For each phi_0 it finds the initial plastic fraction phi_pl,0 whose
+lithostatic layer has the mean solid fraction phi_o = phi_0 (secant
+iteration on runs of one short step; phi_o is read from the log), runs the
+scene to the end time (default: the end of the longest measured series),
+two runs at a time, with the settings of scripts/plot_inclined_plane_avalanche.py,
+and plots model lines over the measured points; prints a table of both at
+chosen times. Runs are kept in the work directory and reused.
+
+  scripts/compare_inclined_plane_avalanche_measurements.py MEASUREMENTS
+      [build/dilatant] [png] [work directory] [end time (s)]
+"""
+import concurrent.futures
+import glob
+import os
+import re
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scene_variant import run_cached, write_variant
+from statistics_file import read_statistics
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+if len(sys.argv) < 2:
+    sys.exit(__doc__)
+measurements = sys.argv[1]
+exe = sys.argv[2] if len(sys.argv) > 2 else os.path.join(root, "build", "dilatant")
+png = sys.argv[3] if len(sys.argv) > 3 else os.path.join(
+    root, "doc", "validation", "inclined_plane_avalanche_measurements.png")
+work = sys.argv[4] if len(sys.argv) > 4 else os.path.join(
+    root, "build", "inclined_plane_avalanche_measured_runs")
+scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
+
+
+def read_series(path):
+    data = np.loadtxt(path, skiprows=1)
+    order = np.argsort(data[:, 0])
+    return data[order, 0], data[order, 1]
+
+
+packings = {}
+for v_file in sorted(glob.glob(os.path.join(measurements, "v_t_exp_*.txt"))):
+    tag = re.search(r"v_t_exp_(\d+)\.txt$", v_file).group(1)
+    p_file = os.path.join(measurements, "p_t_exp_%s.txt" % tag)
+    if not os.path.exists(p_file):
+        sys.exit("%s: no pressure series next to %s" % (p_file, v_file))
+    packings[float("0." + tag)] = (read_series(v_file), read_series(p_file))
+if not packings:
+    sys.exit("%s: no files v_t_exp_*.txt" % measurements)
+end_time = float(sys.argv[5]) if len(sys.argv) > 5 else max(
+    max(v[0][-1], p[0][-1]) for v, p in packings.values())
+end_time = float("%.3g" % np.ceil(end_time))
+os.makedirs(work, exist_ok=True)
+
+
+def mean_solid_fraction(phi_pl):
+    """phi_o of the lithostatic layer settled at phi_pl, from the log of
+    one short step (written before the step, whatever the step does)."""
+    os.makedirs(os.path.join(work, "phi_o"), exist_ok=True)
+    out = os.path.join(work, "phi_o", "%.6f" % phi_pl)
+    write_variant(out + ".prm", scene, out, {
+        "Initial state/Initial plastic solid fraction": "%.6f" % phi_pl,
+        "Time stepping/End time": 0.01,
+        "Time stepping/Time step": 0.01})
+    log = subprocess.run([exe, out + ".prm"], capture_output=True, text=True).stdout
+    return float(re.search(r"phi_o = ([0-9.eE+-]+)", log).group(1))
+
+
+def plastic_fraction_for(phi_0):
+    """Secant iteration phi_pl,0 -> phi_o (smooth, slope about 1/2)."""
+    a, b = phi_0 - 0.04, phi_0 - 0.02
+    fa, fb = mean_solid_fraction(a) - phi_0, mean_solid_fraction(b) - phi_0
+    for _ in range(8):
+        if abs(fb) < 1e-6:
+            break
+        a, b, fa = b, b - fb * (b - a) / (fb - fa), fb
+        fb = mean_solid_fraction(b) - phi_0
+    if abs(fb) >= 1e-5:
+        sys.exit("no phi_pl,0 found for phi_0 = %g" % phi_0)
+    return round(b, 5)
+
+
+plastic = {phi_0: plastic_fraction_for(phi_0) for phi_0 in packings}
+
+
+def run(phi_0):
+    run_cached(exe, scene, os.path.join(work, "%g" % plastic[phi_0]), {
+        "Initial state/Initial plastic solid fraction": "%g" % plastic[phi_0],
+        "Two-phase flow/Maximum nonlinear iterations": 25,
+        "Time stepping/End time": "%g" % end_time,
+        "Time stepping/Time step": 0.05,
+        "Time stepping/Maximum step cuts": 8,
+        "Field output/Time between field output": "%g" % end_time}, end_time)
+
+
+with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+    list(pool.map(run, sorted(packings)))
+
+fig, (ax_u, ax_p) = plt.subplots(1, 2, figsize=(12, 4.8))
+times = [10, 50, 100, 200, 300, 500]
+u_reach = 0.2  # mm/s: the end of the creep of the dense packings
+print("| phi_0 | phi_pl,0 | phi_o | " + " | ".join(
+    "u (mm/s) at %g s, measured / model" % t for t in times) +
+    " | t (s) at u = %g mm/s, measured / model |" % u_reach)
+print("|---|---|---|" + "---|" * (len(times) + 1))
+rows_p = []
+colors = plt.cm.viridis(np.linspace(0, 0.9, len(packings)))
+for color, phi_0 in zip(colors, sorted(packings)):
+    (tv, v), (tp, p) = packings[phi_0]
+    out = os.path.join(work, "%g" % plastic[phi_0])
+    log = open(out + ".log").read()
+    phi_o = re.search(r"phi_o = ([0-9.eE+-]+)", log).group(1)
+    cuts = log.count("repeating it with")
+    s = read_statistics(os.path.join(out, "statistics"))
+    t = s["Time (s)"]
+    u = 1e3 * s["Solid velocity x at (0.000175, 0.0047) (m/s)"]
+    pb = s["Pore pressure at (0.000175, 0) (Pa)"]
+    label = r"$\phi_0$ = %.3f" % phi_0
+    ax_u.plot(tv, v, "o", ms=3.5, color=color)
+    ax_u.plot(t, u, "-", lw=1.2, color=color, label=label)
+    ax_p.plot(tp, p, "o", ms=3.5, color=color)
+    ax_p.plot(t, pb, "-", lw=1.2, color=color, label=label)
+
+    def pair(ts, vs, model_t, model_v, at):
+        measured = "%.3g" % np.interp(at, ts, vs) if ts[0] <= at <= ts[-1] else "–"
+        model = "%.3g" % np.interp(at, model_t, model_v) if at <= model_t[-1] else "–"
+        return measured + " / " + model
+
+    def reach(ts, vs):
+        """The time from which on the velocity stays at or above u_reach
+        (after the first steps' transient), linearly interpolated."""
+        below = np.nonzero(vs < u_reach)[0]
+        if len(below) == 0:
+            return "%.0f" % ts[0]
+        i = below[-1]
+        if i == len(vs) - 1:
+            return "not by %.0f s" % ts[-1]
+        return "%.0f" % np.interp(u_reach, vs[i:i + 2], ts[i:i + 2])
+
+    print("| %.3f | %g | %s | " % (phi_0, plastic[phi_0], phi_o) +
+          " | ".join(pair(tv, v, t, u, at) for at in times) +
+          " | %s / %s |" % (reach(tv, v), reach(t, u)))
+    rows_p.append("| %.3f | %d | " % (phi_0, cuts) +
+                  " | ".join(pair(tp, p, t, pb, at) for at in times) + " |")
+print()
+print("| phi_0 | step cuts | " + " | ".join(
+    "basal p (Pa) at %g s, measured / model" % t for t in times) + " |")
+print("|---|---|" + "---|" * len(times))
+print("\n".join(rows_p))
+
+ax_u.set_yscale("log")
+ax_u.set_xlabel("time (s)")
+ax_u.set_ylabel("surface velocity (mm/s)")
+ax_u.set_xlim(0, end_time)
+ax_u.legend(fontsize=8, loc="lower right")
+ax_p.axhline(0, color="gray", lw=0.5)
+ax_p.set_xlabel("time (s)")
+ax_p.set_ylabel("basal excess pore pressure (Pa)")
+ax_p.set_xlim(0, end_time)
+fig.suptitle("Avalanche down 25$^\\circ$: measured (points, Pailha et al. 2008) and "
+             "computed (lines; u_s at y = 4.7 mm, p at the bed)")
+fig.tight_layout()
+fig.savefig(png, dpi=120)
+print("wrote " + png)
