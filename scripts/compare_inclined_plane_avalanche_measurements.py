@@ -17,7 +17,8 @@ iteration on runs of one short step; phi_o is read from the log), runs the
 scene to the end time (default: the end of the longest measured series),
 two runs at a time, with the settings of scripts/plot_inclined_plane_avalanche.py,
 and plots model lines over the measured points; prints a table of both at
-chosen times. Runs are kept in the work directory and reused.
+chosen times, and writes the computed series as a table (tab-separated,
+next to the PNG, same name with _series.tsv). Runs are kept in the work directory and reused.
 
   scripts/compare_inclined_plane_avalanche_measurements.py MEASUREMENTS
       [build/dilatant] [png] [work directory] [end time (s)]
@@ -123,6 +124,12 @@ print("| phi_0 | phi_pl,0 | phi_o | " + " | ".join(
     " | t (s) at u = %g mm/s, measured / model |" % u_reach)
 print("|---|---|---|" + "---|" * (len(times) + 1))
 rows_p = []
+# The computed series at the packings of the measurements, as in
+# scripts/plot_inclined_plane_avalanche.py: every 0.05 s up to 2 s, then
+# every second (linear interpolation between the steps).
+series_times = np.concatenate((np.arange(0, 2, 0.05), np.arange(2, end_time + 0.5, 1.0)))
+series_times = series_times[series_times <= end_time * (1 + 1e-12)]
+series_header, series_columns = ["time (s)"], [series_times]
 colors = plt.cm.viridis(np.linspace(0, 0.9, len(packings)))
 for color, phi_0 in zip(colors, sorted(packings)):
     (tv, v), (tp, p) = packings[phi_0]
@@ -134,6 +141,9 @@ for color, phi_0 in zip(colors, sorted(packings)):
     t = s["Time (s)"]
     u = 1e3 * s["Solid velocity x at (0.000175, 0.0047) (m/s)"]
     pb = s["Pore pressure at (0.000175, 0) (Pa)"]
+    series_header += ["u_s(4.7 mm) (m/s), phi_o = %s" % phi_o,
+                      "basal p (Pa), phi_o = %s" % phi_o]
+    series_columns += [np.interp(series_times, t, u / 1e3), np.interp(series_times, t, pb)]
     label = r"$\phi_0$ = %.3f" % phi_0
     ax_u.plot(tv, v, "o", ms=3.5, color=color)
     ax_u.plot(t, u, "-", lw=1.2, color=color, label=label)
@@ -181,3 +191,14 @@ fig.suptitle("Avalanche down 25$^\\circ$: measured (points, Pailha et al. 2008) 
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
+series = os.path.splitext(png)[0] + "_series.tsv"
+with open(series, "w") as f:
+    f.write("# Submerged avalanche (prm/verification/inclined_plane_avalanche.prm) at "
+            "the initial packings of Pailha et al. (2008): solid velocity along the "
+            "slope at y = 4.7 mm and basal excess pore pressure at (0.175 mm, 0), "
+            "computed, written by "
+            "scripts/compare_inclined_plane_avalanche_measurements.py\n")
+    f.write("\t".join(series_header) + "\n")
+    for row in np.array(series_columns).T:
+        f.write("\t".join("%.6g" % v for v in row) + "\n")
+print("wrote " + series)
