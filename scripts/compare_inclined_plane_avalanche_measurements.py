@@ -38,7 +38,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from scene_variant import run_cached, write_variant
-from statistics_file import read_statistics
+from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if len(sys.argv) < 2:
@@ -127,9 +127,8 @@ rows_p = []
 # The computed series at the packings of the measurements, as in
 # scripts/plot_inclined_plane_avalanche.py: every 0.05 s up to 2 s, then
 # every second (linear interpolation between the steps).
-series_times = np.concatenate((np.arange(0, 2, 0.05), np.arange(2, end_time + 0.5, 1.0)))
-series_times = series_times[series_times <= end_time * (1 + 1e-12)]
-series_header, series_columns = ["time (s)"], [series_times]
+times_out = series_times(end_time)
+series_header, series_columns = ["time (s)"], [times_out]
 colors = plt.cm.viridis(np.linspace(0, 0.9, len(packings)))
 for color, phi_0 in zip(colors, sorted(packings)):
     (tv, v), (tp, p) = packings[phi_0]
@@ -143,7 +142,7 @@ for color, phi_0 in zip(colors, sorted(packings)):
     pb = s["Pore pressure at (0.000175, 0) (Pa)"]
     series_header += ["u_s(4.7 mm) (m/s), phi_o = %s" % phi_o,
                       "basal p (Pa), phi_o = %s" % phi_o]
-    series_columns += [np.interp(series_times, t, u / 1e3), np.interp(series_times, t, pb)]
+    series_columns += [np.interp(times_out, t, u / 1e3), np.interp(times_out, t, pb)]
     label = r"$\phi_0$ = %.3f" % phi_0
     ax_u.plot(tv, v, "o", ms=3.5, color=color)
     ax_u.plot(t, u, "-", lw=1.2, color=color, label=label)
@@ -191,14 +190,7 @@ fig.suptitle("Avalanche down 25$^\\circ$: measured (points, Pailha et al. 2008) 
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
-series = os.path.splitext(png)[0] + "_series.tsv"
-with open(series, "w") as f:
-    f.write("# Submerged avalanche (prm/verification/inclined_plane_avalanche.prm) at "
-            "the initial packings of Pailha et al. (2008): solid velocity along the "
-            "slope at y = 4.7 mm and basal excess pore pressure at (0.175 mm, 0), "
-            "computed, written by "
-            "scripts/compare_inclined_plane_avalanche_measurements.py\n")
-    f.write("\t".join(series_header) + "\n")
-    for row in np.array(series_columns).T:
-        f.write("\t".join("%.6g" % v for v in row) + "\n")
-print("wrote " + series)
+write_series(os.path.splitext(png)[0] + "_series.tsv",
+             "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm) at the initial packings of Pailha et al. (2008): solid velocity along the slope at y "
+             "= 4.7 mm and basal excess pore pressure at (0.175 mm, 0), computed, written by scripts/compare_inclined_plane_avalanche_measurements.py",
+             series_header, series_columns)

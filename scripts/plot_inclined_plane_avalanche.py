@@ -28,7 +28,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from scene_variant import run_cached
-from statistics_file import read_statistics
+from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
@@ -78,9 +78,8 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
     list(pool.map(run, plastic_fractions))
 
 fig, (ax_u, ax_p, ax_y) = plt.subplots(1, 3, figsize=(15, 4.5))
-series_times = np.concatenate((np.arange(0, 2, 0.05), np.arange(2, end_time + 0.5, 1.0)))
-series_times = series_times[series_times <= end_time * (1 + 1e-12)]
-series_header, series_columns = ["time (s)"], [series_times]
+times_out = series_times(end_time)
+series_header, series_columns = ["time (s)"], [times_out]
 print("I_v = %.4g, phi_inf = %.4f in steady flow" % (I_steady, phi_steady))
 print("| phi_pl,0 | phi_o | u_s(4.7 mm) at 1 s (m/s) | smallest basal p (Pa) | "
       "u_s(4.7 mm) at t_end (m/s) | basal p at t_end (Pa) | mean phi at t_end | "
@@ -111,7 +110,7 @@ for phi_pl in plastic_fractions:
               color=line.get_color())
     series_header += ["u_s(4.7 mm) (m/s), phi_o = %s" % phi_o,
                       "basal p (Pa), phi_o = %s" % phi_o]
-    series_columns += [np.interp(series_times, t, u), np.interp(series_times, t, p)]
+    series_columns += [np.interp(times_out, t, u), np.interp(times_out, t, p)]
     at_1s = np.interp(1.0, t, u)
     # The two highest rows holding grains (beyond the trace above a layer).
     top = np.where(phi_rows > 1e-2)[0][-2:]
@@ -134,13 +133,7 @@ fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
-series = os.path.splitext(png)[0] + "_series.tsv"
-with open(series, "w") as f:
-    f.write("# Submerged avalanche (prm/verification/inclined_plane_avalanche.prm): "
-            "solid velocity along the slope at y = 4.7 mm and basal excess pore "
-            "pressure at (0.175 mm, 0), written by "
-            "scripts/plot_inclined_plane_avalanche.py\n")
-    f.write("\t".join(series_header) + "\n")
-    for row in np.array(series_columns).T:
-        f.write("\t".join("%.6g" % v for v in row) + "\n")
-print("wrote " + series)
+write_series(os.path.splitext(png)[0] + "_series.tsv",
+             "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm): solid velocity along the slope at y = 4.7 mm "
+             "and basal excess pore pressure at (0.175 mm, 0), written by scripts/plot_inclined_plane_avalanche.py",
+             series_header, series_columns)

@@ -170,13 +170,13 @@ main()
   // * 0.004 / 0.0040606^2 = 4.998e-3): both (0.430074 - 0.004998) / 0.05 =
   // 8.50151 s.
   std::cout << "Pressure derivative, p 10: "
-            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 10, 1)
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 10, 10, 1)
             << ", p 0.2: "
-            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 0.2, 1)
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 0.2, 0.2, 1)
             << ", p 0: "
-            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 0, 1)
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1, 0, 0, 1)
             << ", at the cap: "
-            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1e5, 10, 1)
+            << frictional_viscosity_pressure_derivative(r, 0.004, 0.595, 1e5, 10, 10, 1)
             << '\n';
   {
     const double rho_s = 2500, S = 0.05, p = 10, dp = 1e-4;
@@ -188,7 +188,7 @@ main()
     const double mu = friction_coefficient(r, I);
     std::cout << "Pressure derivative at |S| 0.05: "
               << frictional_viscosity_pressure_derivative(
-                   r, I, mu, solid_kinematic_viscosity(r, mu, p, S, rho_s), p, S)
+                   r, I, mu, solid_kinematic_viscosity(r, mu, p, S, rho_s), p, p, S)
               << ", central difference: " << (eta(p + dp) - eta(p - dp)) / (2 * dp)
               << '\n';
   }

@@ -218,7 +218,8 @@ namespace dilatant
      *   (mu - I_v mu'(I_v) p_s / p_e) / sqrt(|S|^2 + lambda_r^2),
      * mu' = dmu I_0 / (I_0 + I_v)^2, without the I_v term where p_e is
      * below the viscous-number floor (I_v does not depend on p_s there); 0
-     * where p_s <= 0 (clamped) or nu_s is at its cap.
+     * where p_s <= 0 (clamped) or nu_s is at its cap. Inside a packing
+     * pass p_e = p_s.
      */
     inline double
     frictional_viscosity_pressure_derivative(const GranularRheology &r,
@@ -238,24 +239,6 @@ namespace dilatant
           friction - viscous_number * slope * solid_pressure / packing_pressure :
           friction;
       return d_stress / std::sqrt(shear_rate * shear_rate + lambda * lambda);
-    }
-
-    /** The same inside a packing (p_e = p_s). */
-    inline double
-    frictional_viscosity_pressure_derivative(const GranularRheology &r,
-                                             const double            viscous_number,
-                                             const double            friction,
-                                             const double            kinematic_viscosity,
-                                             const double            solid_pressure,
-                                             const double            shear_rate)
-    {
-      return frictional_viscosity_pressure_derivative(r,
-                                                      viscous_number,
-                                                      friction,
-                                                      kinematic_viscosity,
-                                                      solid_pressure,
-                                                      solid_pressure,
-                                                      shear_rate);
     }
 
     /**
