@@ -251,72 +251,72 @@ namespace dilatant
     const auto iterate_flow = [&](const double damping,
                                   const double damped_residual,
                                   std::string &failure) {
-    double relative_residual = 1;
-    for (unsigned int k = 0;; ++k)
-      {
-        // Coefficients that do not depend on the velocities need one solve.
-        if (k > 0 && !two_phase_flow.is_nonlinear())
-          break;
-        const auto coefficients = two_phase_flow.coefficients(state);
-        flow_system.assemble(*coefficients, block_preconditioner);
-        const auto &A = flow_system.get_matrix();
-        const auto &b = flow_system.get_rhs();
+      double relative_residual = 1;
+      for (unsigned int k = 0;; ++k)
+        {
+          // Coefficients that do not depend on the velocities need one solve.
+          if (k > 0 && !two_phase_flow.is_nonlinear())
+            break;
+          const auto coefficients = two_phase_flow.coefficients(state);
+          flow_system.assemble(*coefficients, block_preconditioner);
+          const auto &A = flow_system.get_matrix();
+          const auto &b = flow_system.get_rhs();
 
-        // Picard converged when the latest iterate solves the system
-        // assembled with it.
-        if (k > 0)
-          {
-            // Rows of constrained DoFs only hold the constraint (their
-            // values are set by distribute()): leave them out.
-            TrilinosWrappers::MPI::Vector Au(b);
-            A.vmult(Au, iterate);
-            TrilinosWrappers::MPI::Vector residual(Au);
-            residual -= b;
-            TrilinosWrappers::MPI::Vector b_free(b);
-            constraints.set_zero(residual);
-            constraints.set_zero(Au);
-            constraints.set_zero(b_free);
-            const double scale = std::max(b_free.l2_norm(), Au.l2_norm());
-            relative_residual = residual.l2_norm() / scale;
-            if (residual.l2_norm() <= two_phase_flow.nonlinear_tolerance * scale)
-              break;
-            if (k == max_iterations)
-              {
-                failure = "the " + scheme + " iterations of the flow at t = " +
-                          format_number(time) + " s did not converge in " +
-                          std::to_string(max_iterations) +
-                          " iterations (relative residual " +
-                          format_number(relative_residual) + ")";
-                return false;
-              }
-          }
+          // Picard converged when the latest iterate solves the system
+          // assembled with it.
+          if (k > 0)
+            {
+              // Rows of constrained DoFs only hold the constraint (their
+              // values are set by distribute()): leave them out.
+              TrilinosWrappers::MPI::Vector Au(b);
+              A.vmult(Au, iterate);
+              TrilinosWrappers::MPI::Vector residual(Au);
+              residual -= b;
+              TrilinosWrappers::MPI::Vector b_free(b);
+              constraints.set_zero(residual);
+              constraints.set_zero(Au);
+              constraints.set_zero(b_free);
+              const double scale = std::max(b_free.l2_norm(), Au.l2_norm());
+              relative_residual = residual.l2_norm() / scale;
+              if (residual.l2_norm() <= two_phase_flow.nonlinear_tolerance * scale)
+                break;
+              if (k == max_iterations)
+                {
+                  failure = "the " + scheme + " iterations of the flow at t = " +
+                            format_number(time) + " s did not converge in " +
+                            std::to_string(max_iterations) +
+                            " iterations (relative residual " +
+                            format_number(relative_residual) + ")";
+                  return false;
+                }
+            }
 
-        const bool damped = damping < 1 && relative_residual > damped_residual;
-        if (damped)
-          last_iterate = iterate;
-        const SolverReport solve = flow_solver.solve(
-          A,
-          iterate,
-          b,
-          block_preconditioner ? &flow_system.get_block_preconditioner() :
-                                 nullptr,
-          constant_modes);
-        if (damped)
-          iterate.sadd(damping, 1 - damping, last_iterate);
-        constraints.distribute(iterate);
-        ghosted_iterate = iterate;
-        ++report.nonlinear_iterations;
-        report.linear_iterations += solve.iterations;
-        report.factorizations += solve.factorised ? 1 : 0;
-        report.solver = solve.solver;
-        if (!std::isfinite(iterate.l2_norm()))
-          {
-            failure = "the flow solution at t = " + format_number(time) +
-                      " s is not finite";
-            return false;
-          }
-      }
-    return true;
+          const bool damped = damping < 1 && relative_residual > damped_residual;
+          if (damped)
+            last_iterate = iterate;
+          const SolverReport solve = flow_solver.solve(
+            A,
+            iterate,
+            b,
+            block_preconditioner ? &flow_system.get_block_preconditioner() :
+                                   nullptr,
+            constant_modes);
+          if (damped)
+            iterate.sadd(damping, 1 - damping, last_iterate);
+          constraints.distribute(iterate);
+          ghosted_iterate = iterate;
+          ++report.nonlinear_iterations;
+          report.linear_iterations += solve.iterations;
+          report.factorizations += solve.factorised ? 1 : 0;
+          report.solver = solve.solver;
+          if (!std::isfinite(iterate.l2_norm()))
+            {
+              failure = "the flow solution at t = " + format_number(time) +
+                        " s is not finite";
+              return false;
+            }
+        }
+      return true;
     };
 
     const TrilinosWrappers::MPI::Vector first_iterate = iterate;
