@@ -82,8 +82,12 @@ def mean_solid_fraction(phi_pl):
         "Initial state/Initial plastic solid fraction": "%.6f" % phi_pl,
         "Time stepping/End time": 0.01,
         "Time stepping/Time step": 0.01})
-    log = subprocess.run([exe, out + ".prm"], capture_output=True, text=True).stdout
-    return float(re.search(r"phi_o = ([0-9.eE+-]+)", log).group(1))
+    run = subprocess.run([exe, out + ".prm"], capture_output=True, text=True)
+    found = re.search(r"phi_o = ([0-9.eE+-]+)", run.stdout)
+    if found is None:
+        sys.exit("%s.prm: no phi_o in the log (exit code %d):\n%s"
+                 % (out, run.returncode, run.stdout + run.stderr))
+    return float(found.group(1))
 
 
 def plastic_fraction_for(phi_0):
