@@ -141,6 +141,9 @@ namespace dilatant
     flow_solver.clear();
     smallest_cell = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(double(dim));
     transport_system.setup_dofs();
+    if (two_phase_flow.sharp_surface)
+      transport_system.set_sharp_surface(two_phase_flow.gravity_vector(),
+                                         two_phase_flow.surface_onset_fill);
     transport_system.interpolate_solid_fraction(
       typename InitialState<dim>::SolidFraction(initial_state, geometry));
     initial_solid_fraction = transport_system.solid_fraction();

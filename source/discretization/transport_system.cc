@@ -1,5 +1,8 @@
 #include <dilatant/discretization/dof_cell.h>
+#include <dilatant/discretization/packing_surface.h>
 #include <dilatant/discretization/transport_system.h>
+#include <dilatant/discretization/vertical_neighbours.h>
+#include <dilatant/physics/granular_rheology.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -68,21 +71,6 @@ namespace dilatant
   namespace
   {
     /**
-     * The cell across face @p f of @p cell (across a periodic boundary
-     * too), or an invalid iterator on the domain boundary.
-     */
-    template <typename Iterator>
-    Iterator
-    cell_across(const Iterator &cell, const unsigned int f)
-    {
-      if (!cell->at_boundary(f))
-        return cell->neighbor(f);
-      if (cell->has_periodic_neighbor(f))
-        return cell->periodic_neighbor(f);
-      return Iterator();
-    }
-
-    /**
      * Calls @p f(cell, fluxes) for every locally owned cell, fluxes[f] =
      * int_face u_s . n (m^2/s in 2D) over face f, n the cell's outward
      * normal. The flow and phi DoF handlers share the triangulation.
@@ -144,6 +132,56 @@ namespace dilatant
 
 
   template <int dim>
+  void
+  TransportSystem<dim>::set_sharp_surface(const Tensor<1, dim> &down,
+                                          const double          onset_fill)
+  {
+    sharp_surface     = true;
+    unit_down         = down / down.norm();
+    surface_onset_fill = onset_fill;
+  }
+
+
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector
+  TransportSystem<dim>::surface_outflow_shares() const
+  {
+    TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
+                                        dof_handler.get_communicator());
+    std::vector<types::global_dof_index> index(1);
+    const auto value = [&](const auto &cell) {
+      cell->get_dof_indices(index);
+      return std::max(double(phi[index[0]]), 0.);
+    };
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          // A cell without a neighbour below or above (a wall, the domain
+          // boundary, a refined neighbour) lets all of its phi out.
+          const auto [phi_below, phi_above] =
+            values_below_and_above(cell, unit_down, value);
+          const double phi_K = value(cell);
+          cell->get_dof_indices(index);
+          owned[index[0]] =
+            phi_below < 0 || phi_above < 0 ?
+              1. :
+              surface_outflow_share(phi_K,
+                                    physics::packed_solid_fraction(phi_K,
+                                                                   phi_below,
+                                                                   phi_above),
+                                    phi_above,
+                                    surface_onset_fill);
+        }
+    owned.compress(VectorOperation::insert);
+    TrilinosWrappers::MPI::Vector ghosted = make_field(1.);
+    ghosted                               = owned;
+    return ghosted;
+  }
+
+
+
+  template <int dim>
   TransportReport
   TransportSystem<dim>::advance(const DoFHandler<dim>               &flow_dofs,
                                 const TrilinosWrappers::MPI::Vector &flow_solution,
@@ -154,6 +192,8 @@ namespace dilatant
     const MPI_Comm  comm = dof_handler.get_communicator();
     TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(), comm);
     std::vector<types::global_dof_index> index(1), neighbor_index(1);
+    const TrilinosWrappers::MPI::Vector outflow_share =
+      sharp_surface ? surface_outflow_shares() : TrilinosWrappers::MPI::Vector();
 
     for_each_cell_fluxes(
       dof_handler, flow_dofs, flow_solution,
@@ -161,13 +201,20 @@ namespace dilatant
         cell->get_dof_indices(index);
         const double own    = phi[index[0]];
         double       change = 0, outflow = 0;
+        // With the sharp surface, what crosses the face below (above) the
+        // cell is the share of the upwind phi that the cell below (this
+        // cell) lets out through its upper face.
+        const std::array<int, 2> vertical =
+          sharp_surface ? faces_below_and_above(cell, unit_down) :
+                          std::array<int, 2>{{-1, -1}};
         for (const unsigned int face_no : cell->face_indices())
           {
             const double flux = fluxes[face_no];
             if (flux >= 0)
               {
                 outflow += flux;
-                change += flux * own;
+                change += flux * own *
+                          (int(face_no) == vertical[1] ? outflow_share[index[0]] : 1.);
               }
             else if (const auto neighbor = cell_across(cell, face_no);
                      neighbor.state() == IteratorState::valid)
@@ -179,7 +226,9 @@ namespace dilatant
                             ExcMessage("Transport on adaptive meshes is not "
                                        "implemented yet."));
                 neighbor->get_dof_indices(neighbor_index);
-                change += flux * phi[neighbor_index[0]];
+                change += flux * phi[neighbor_index[0]] *
+                          (int(face_no) == vertical[0] ? outflow_share[neighbor_index[0]] :
+                                                         1.);
               }
           }
         const double volume   = cell->measure();

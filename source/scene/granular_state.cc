@@ -1,5 +1,6 @@
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/transport_system.h>
+#include <dilatant/discretization/vertical_neighbours.h>
 #include <dilatant/physics/strain_rate.h>
 #include <dilatant/scene/granular_state.h>
 
@@ -108,30 +109,8 @@ namespace dilatant
           // The face neighbours most nearly below and above the cell; a
           // cell without one (a wall, the domain boundary, a refined
           // neighbour) keeps its own phi.
-          double       lowest = 0, highest = 0;
-          double       phi_below = -1, phi_above = -1;
-          for (const unsigned int f : cell->face_indices())
-            {
-              Tensor<1, dim> normal = cell->face(f)->center() - cell->center();
-              normal /= normal.norm();
-              const double along = normal * unit_down;
-              double       phi_L = -1;
-              if (!cell->at_boundary(f) && !cell->neighbor(f)->has_children())
-                phi_L = value(cell->neighbor(f));
-              else if (cell->at_boundary(f) && cell->has_periodic_neighbor(f) &&
-                       !cell->periodic_neighbor(f)->has_children())
-                phi_L = value(cell->periodic_neighbor(f));
-              if (along > lowest)
-                {
-                  lowest    = along;
-                  phi_below = phi_L;
-                }
-              if (along < highest)
-                {
-                  highest   = along;
-                  phi_above = phi_L;
-                }
-            }
+          const auto [phi_below, phi_above] =
+            values_below_and_above(cell, unit_down, value);
           cell->get_dof_indices(index);
           packed[index[0]] =
             phi_below < 0 || phi_above < 0 ?

@@ -206,6 +206,31 @@ namespace dilatant
                         "finite volumes, conservative). 'false' keeps the "
                         "initial phi, e.g. to study a flow through a given "
                         "bed; then nothing of the transport is computed.");
+      prm.declare_entry("Surface transport",
+                        "upwind",
+                        Patterns::Selection("upwind|sharp surface"),
+                        "How phi crosses the upper face of a cell (the face "
+                        "most nearly against gravity). 'upwind': with the "
+                        "cell's mean phi, so a packing rising through a cell "
+                        "leaks grains into the clear fluid above long before "
+                        "its surface reaches that face. 'sharp surface': a "
+                        "cell under sparser grains holds its phi as a "
+                        "packing of phi_e at its bottom (phi_e as in "
+                        "'Surface cell closures = packed part') and lets "
+                        "out only the share 1 - s (1 - r) of it, s = "
+                        "clamp(1 - phi_above/phi, 0, 1), r rising from 0 at "
+                        "the fill phi/phi_e = 'Surface outflow onset fill' "
+                        "to 1 when full: a cell inside a packing (s ~ 0) is "
+                        "the upwind cell. Conservative; needs 'Transport "
+                        "solid fraction' and gravity. Experimental "
+                        "(doc/model.md, 'Transport of phi').");
+      prm.declare_entry("Surface outflow onset fill",
+                        "0.9",
+                        Patterns::Double(0., 0.999),
+                        "'Surface transport = sharp surface': the fill "
+                        "phi/phi_e of a surface cell from which its grains "
+                        "begin to leave through its upper face (all of them "
+                        "at fill 1). Units: none.");
       prm.declare_entry("Maximum nonlinear iterations",
                         "20",
                         Patterns::Integer(1),
@@ -333,6 +358,17 @@ namespace dilatant
                     "the frictional viscosity needs the solid pressure: set "
                     "'Solid pressure' to 'contact pressure'");
       transport                = prm.get_bool("Transport solid fraction");
+      sharp_surface            = prm.get("Surface transport") == "sharp surface";
+      surface_onset_fill       = prm.get_double("Surface outflow onset fill");
+      require_entry(!sharp_surface || transport,
+                    "Two-phase flow/Surface transport",
+                    prm.get("Surface transport"),
+                    "needs 'Transport solid fraction = true'");
+      require_entry(!sharp_surface || gravity > 0,
+                    "Two-phase flow/Surface transport",
+                    prm.get("Surface transport"),
+                    "needs gravity to tell the upper face: set "
+                    "'Materials/Gravitational acceleration' above 0");
       max_nonlinear_iterations = prm.get_integer("Maximum nonlinear iterations");
       nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
       restart_damping          = prm.get_double("Restart damping");

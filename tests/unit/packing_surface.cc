@@ -4,6 +4,7 @@
 // linearly (G = 1 Pa/m, cells of width 1 m) to 0 inside the top cell.
 
 #include <dilatant/discretization/packing_surface.h>
+#include <dilatant/physics/granular_rheology.h>
 
 #include <iomanip>
 #include <iostream>
@@ -74,4 +75,26 @@ main()
             << ", beyond 0.4: " << partial_cell_surface_share(0.4, 0.4)
             << ", beyond 0.5: " << partial_cell_surface_share(0.5, 0.4)
             << ", phi 0: " << partial_cell_surface_share(0.1, 0) << '\n';
+  // Sharp surface: the share of phi a cell lets out through its upper
+  // face, 1 - s (1 - clamp((f - f_o)/(1 - f_o), 0, 1)), f = phi/phi_e,
+  // s = clamp(1 - phi_above/phi, 0, 1), f_o = 0.9:
+  // - under clear fluid (s = 1), phi 0.36 of a packing of 0.56: f = 0.643
+  //   below f_o, nothing leaves: 0;
+  // - the same at phi 0.54: f = 0.96429, r = 0.64286: 0.64286;
+  // - phi 0.4 under 0.2 (s = 0.5), phi_e 0.48: f = 0.833, r = 0: 0.5;
+  // - a full cell (phi_e = phi): 1; an empty one: 1.
+  std::cout << "surface outflow share, phi 0.36 of 0.56 under clear fluid: "
+            << surface_outflow_share(0.36, 0.56, 0, 0.9)
+            << ", phi 0.54: " << surface_outflow_share(0.54, 0.56, 0, 0.9)
+            << ", phi 0.4 of 0.48 under 0.2: " << surface_outflow_share(0.4, 0.48, 0.2, 0.9)
+            << ", full: " << surface_outflow_share(0.56, 0.56, 0, 0.9)
+            << ", empty: " << surface_outflow_share(0, 0.56, 0, 0.9) << '\n';
+  // Inside a lithostatic packing (phi 0.56 between 0.561 below and 0.559
+  // above): s = 1/560, phi_e = 0.56 + s 0.001 = 0.5600018, f = 1 - 3.2e-6,
+  // r = 1 - 3.2e-5, so 1 - s 3.2e-5 = 1 - 5.7e-8: the upwind cell.
+  {
+    const double phi_e = physics::packed_solid_fraction(0.56, 0.561, 0.559);
+    std::cout << "inside a packing: 1 - share = "
+              << 1 - surface_outflow_share(0.56, phi_e, 0.559, 0.9) << '\n';
+  }
 }

@@ -72,6 +72,30 @@ namespace dilatant
     const double share = 1 - phi_beyond / phi;
     return share < 0 ? 0. : (share > 1 ? 1. : share);
   }
+  /**
+   * 'Two-phase flow/Surface transport = sharp surface': the part of its
+   * phi that a cell carries out through its upper face (the face most
+   * nearly against gravity). A cell of solid fraction @p phi under
+   * @p phi_above, whose grains form a packing of @p phi_packed at its
+   * bottom (physics::packed_solid_fraction), holds clear fluid at its top
+   * until that packing fills it: of the fill f = phi/phi_packed, nothing
+   * leaves below @p onset_fill, all of phi at f = 1, linearly between.
+   * Weighted by the surface share s = clamp(1 - phi_above/phi, 0, 1), so
+   * that a cell inside a packing (s ~ 0) is the upwind cell it always was:
+   *   1 - s (1 - clamp((f - onset_fill)/(1 - onset_fill), 0, 1)).
+   */
+  inline double
+  surface_outflow_share(const double phi,
+                        const double phi_packed,
+                        const double phi_above,
+                        const double onset_fill)
+  {
+    if (!(phi > 0) || !(phi_packed > phi))
+      return 1;
+    const double fill = phi / phi_packed;
+    const double ramp = fill <= onset_fill ? 0. : (fill - onset_fill) / (1 - onset_fill);
+    return 1 - partial_cell_surface_share(phi_above, phi) * (1 - ramp);
+  }
 } // namespace dilatant
 
 #endif

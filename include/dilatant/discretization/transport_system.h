@@ -2,6 +2,7 @@
 #define dilatant_discretization_transport_system_h
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_dgq.h>
@@ -61,6 +62,17 @@ namespace dilatant
                      const dealii::TrilinosWrappers::MPI::Vector &flow_solution) const;
 
     /**
+     * 'Two-phase flow/Surface transport = sharp surface': from now on a
+     * cell lets out through its upper face (most nearly against gravity
+     * @p down) only the share surface_outflow_share() of its phi, so that
+     * a rising packing fills the cell that holds its surface before grains
+     * enter the clear fluid above (@p onset_fill: the fill from which they
+     * begin to). Conservative: each face carries one value.
+     */
+    void
+    set_sharp_surface(const dealii::Tensor<1, dim> &down, const double onset_fill);
+
+    /**
      * One explicit upwind step of size @p dt with the solid velocity of
      * @p flow_solution. Values that leave [0, @p max_solid_fraction) are
      * set back to the nearest bound and counted.
@@ -109,6 +121,14 @@ namespace dilatant
     }
 
   private:
+    /** The share of phi each cell lets out through its upper face (ghosted). */
+    dealii::TrilinosWrappers::MPI::Vector
+    surface_outflow_shares() const;
+
+    bool                   sharp_surface = false;
+    dealii::Tensor<1, dim> unit_down;
+    double                 surface_onset_fill = 1;
+
     dealii::FE_DGQ<dim>                   fe;
     dealii::DoFHandler<dim>               dof_handler;
     dealii::TrilinosWrappers::MPI::Vector phi;

@@ -109,6 +109,9 @@ namespace dilatant
     bool    convection = false;
     /** Whether phi moves with the solid. */
     bool transport = true;
+    /** 'Surface transport = sharp surface' and its 'Surface outflow onset fill'. */
+    bool   sharp_surface      = false;
+    double surface_onset_fill = 0.9;
     /** "none", "lithostatic" or "contact pressure" (see the entry). */
     std::string solid_pressure = "none";
     /**
