@@ -3,9 +3,10 @@
 (prm/verification/inclined_plane_avalanche.prm at phi_pl,0 = 0.519, phi_o =
 0.561): runs it to the end time on 20, 40 (the scene's) and 80 rows of cells
 with the surface cells read as packed ('Two-phase flow/Surface cell
-closures = packed part') and on 40 rows with the closures of the cell
-means (the default, 'cell mean'), two runs at a time, all at steps of up to
-0.05 s;
+closures = packed part') and phi moved with the sharp surface ('Surface
+transport = sharp surface'), and on 40 rows with the closures of the cell
+means and upwind transport (the defaults), two runs at a time, all at
+steps of up to 0.05 s;
 plots the basal excess pore pressure and the surface velocity
 against time and the final profiles of phi and u_s per row; prints the
 pressure and velocity at a few times and the state of the top rows at the
@@ -45,13 +46,15 @@ common = {
     "Time stepping/Maximum step cuts": 8,
     "Field output/Time between field output": "%g" % min(100, end_time),
 }
-packed = {"Two-phase flow/Surface cell closures": "packed part"}
+packed = {"Two-phase flow/Surface cell closures": "packed part",
+          "Two-phase flow/Surface transport": "sharp surface"}
 variants = {
-    "20 rows, packed part": dict(packed, **{"Geometry/Y repetitions": 20}),
-    "40 rows, packed part": dict(packed),
-    "80 rows, packed part": dict(packed, **{"Geometry/Y repetitions": 80}),
+    "20 rows, packed, sharp": dict(packed, **{"Geometry/Y repetitions": 20}),
+    "40 rows, packed, sharp": dict(packed),
+    "80 rows, packed, sharp": dict(packed, **{"Geometry/Y repetitions": 80}),
     "40 rows, cell mean": {
-        "Two-phase flow/Surface cell closures": "cell mean"},
+        "Two-phase flow/Surface cell closures": "cell mean",
+        "Two-phase flow/Surface transport": "upwind"},
 }
 
 
@@ -67,7 +70,9 @@ def run(name):
 
 os.makedirs(work, exist_ok=True)
 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-    list(pool.map(run, variants))
+    # The finest mesh first: the runs of a pool of two end closer together.
+    list(pool.map(run, sorted(variants, key=lambda name: (-int(
+        variants[name].get("Geometry/Y repetitions", 40)), "packed" in name))))
 
 times = [t for t in (50, 100, 200, 400, 600, 800, 1600, 3200) if t <= end_time]
 print("basal excess pore pressure (Pa) and u_s(4.7 mm) (m/s):")
@@ -106,8 +111,8 @@ ax_y.set_xlabel("phi per row of cells at the end")
 ax_y.set_ylabel("y (mm)")
 ax_y.set_ylim(4.0, 5.2)
 fig.suptitle(r"Loose avalanche ($\phi_o$ = 0.561): the late pore pressure with "
-             "the surface cell read as packed (three meshes) and with the "
-             "closures of its mean phi")
+             "the surface cell read as packed and a sharp surface (three "
+             "meshes), and with the closures of its mean phi")
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)

@@ -12,8 +12,12 @@ every second (values at those times interpolated linearly between the
 steps, which are 0.05 s apart except after a step cut).
 Runs are kept in the work directory and reused when they reached the end
 time (delete it to rerun).
-  scripts/plot_inclined_plane_avalanche.py [build/dilatant] [end time (s)]
-      [png] [work directory]
+  scripts/plot_inclined_plane_avalanche.py [--packed-surface] [build/dilatant]
+      [end time (s)] [png] [work directory]
+With --packed-surface the runs read the surface cells as packed
+('Two-phase flow/Surface cell closures = packed part') and move phi with
+the sharp surface ('Surface transport = sharp surface'); the figure, the
+series and the runs then carry '_packed_surface' in their names.
 """
 import concurrent.futures
 import math
@@ -31,12 +35,18 @@ from scene_variant import run_cached
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
-end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 800
-png = sys.argv[3] if len(sys.argv) > 3 else os.path.join(
-    root, "doc", "verification", "inclined_plane_avalanche.png")
-work = sys.argv[4] if len(sys.argv) > 4 else os.path.join(
-    root, "build", "inclined_plane_avalanche_runs")
+packed_surface = "--packed-surface" in sys.argv[1:]
+args = [a for a in sys.argv[1:] if a != "--packed-surface"]
+suffix = "_packed_surface" if packed_surface else ""
+exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
+end_time = float(args[1]) if len(args) > 1 else 800
+png = args[2] if len(args) > 2 else os.path.join(
+    root, "doc", "verification", "inclined_plane_avalanche%s.png" % suffix)
+work = args[3] if len(args) > 3 else os.path.join(
+    root, "build", "inclined_plane_avalanche%s_runs" % suffix)
+surface_entries = {
+    "Two-phase flow/Surface cell closures": "packed part",
+    "Two-phase flow/Surface transport": "sharp surface"} if packed_surface else {}
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 plastic_fractions = (0.519, 0.537, 0.556, 0.566, 0.575)
 
@@ -70,7 +80,8 @@ def run(phi_pl):
         "Time stepping/End time": "%g" % end_time,
         "Time stepping/Time step": 0.05,
         "Time stepping/Maximum step cuts": 8,
-        "Field output/Time between field output": "%g" % end_time}, end_time)
+        "Field output/Time between field output": "%g" % end_time,
+        **surface_entries}, end_time)
 
 
 os.makedirs(work, exist_ok=True)

@@ -1,4 +1,5 @@
 #include <dilatant/discretization/dof_cell.h>
+#include <dilatant/discretization/packing_surface.h>
 #include <dilatant/discretization/transport_system.h>
 #include <dilatant/discretization/vertical_neighbours.h>
 #include <dilatant/physics/strain_rate.h>
@@ -102,6 +103,7 @@ namespace dilatant
       return std::max(double(phi[index[0]]), 0.);
     };
     const Tensor<1, dim> unit_down = down / down.norm();
+    surface_down = unit_down;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -167,7 +169,7 @@ namespace dilatant
       next_pl.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
     if (shear_induced_pressure)
       next_ss.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
-    std::vector<types::global_dof_index> index(1);
+    std::vector<types::global_dof_index> index(1), neighbor_index(1);
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -235,6 +237,29 @@ namespace dilatant
                                                              shear_rate,
                                                              dt) :
                              0.;
+              // The packing of a surface cell is the top of the packing of
+              // the cell below it: its p_ss (which grows with the shear
+              // rate, here that of a cell mostly of clear fluid) at most
+              // the p_ss of that cell (its value before the step's
+              // sources), in the cell's surface share s (0 inside a
+              // packing, 1 under clear fluid).
+              if (packed_surface_cells && phi_e > phi_K)
+                {
+                  std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
+                  const auto faces = faces_below_and_above(cell, surface_down);
+                  for (const unsigned int k : {0u, 1u})
+                    if (faces[k] >= 0)
+                      if (const auto n = cell_across(cell, faces[k]);
+                          n.state() == IteratorState::valid && !n->has_children())
+                        {
+                          n->get_dof_indices(neighbor_index);
+                          pressures[k] = shear_pressure(neighbor_index[0]);
+                          fractions[k] = std::max(double(phi[neighbor_index[0]]), 0.);
+                        }
+                  if (pressures[0] >= 0 && fractions[1] >= 0)
+                    next_ss[i] = physics::surface_capped_shear_pressure(
+                      next_ss[i], pressures[0], partial_cell_surface_share(fractions[1], phi_K));
+                }
               report.max_shear_pressure =
                 std::max(report.max_shear_pressure, double(next_ss[i]));
             }

@@ -355,6 +355,22 @@ namespace dilatant
              packing_shear_pressure_weight(r, phi, packed_fraction) * shear_pressure;
     }
 
+    /**
+     * 'Surface cell closures = packed part': p_ss of a surface cell, whose
+     * packing is the top of the packing of the cell below it, held to at
+     * most the p_ss @p below of that cell in the cell's surface share
+     * @p share (s = clamp(1 - phi_above/phi, 0, 1): 1 under clear fluid, 0
+     * inside a packing):
+     *   (1 - s) p_ss + s min(p_ss, below).
+     */
+    inline double
+    surface_capped_shear_pressure(const double shear_pressure,
+                                  const double below,
+                                  const double share)
+    {
+      return (1 - share) * shear_pressure + share * std::min(shear_pressure, below);
+    }
+
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
     inline double
     equilibrium_solid_fraction(const GranularRheology &r, const double viscous_number)

@@ -117,6 +117,7 @@ namespace dilatant
 
   private:
     double uniform_plastic_fraction = 0;
+    dealii::Tensor<1, dim> surface_down;
   };
 } // namespace dilatant
 
