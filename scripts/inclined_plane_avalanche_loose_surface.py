@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The late pore pressure of the loose avalanche
 (prm/verification/inclined_plane_avalanche.prm at phi_pl,0 = 0.519, phi_o =
-0.561): runs it to the end time on 20, 40 (the scene's) and 80 rows of cells
+0.561): runs it to the end time on 20 and 40 (the scene's) rows of cells
 with the surface cells read as packed ('Two-phase flow/Surface cell
 closures = packed part') and phi moved with the sharp surface ('Surface
 transport = sharp surface'), and on 40 rows with the closures of the cell
@@ -51,7 +51,6 @@ packed = {"Two-phase flow/Surface cell closures": "packed part",
 variants = {
     "20 rows, packed, sharp": dict(packed, **{"Geometry/Y repetitions": 20}),
     "40 rows, packed, sharp": dict(packed),
-    "80 rows, packed, sharp": dict(packed, **{"Geometry/Y repetitions": 80}),
     "40 rows, cell mean": {
         "Two-phase flow/Surface cell closures": "cell mean",
         "Two-phase flow/Surface transport": "upwind"},
@@ -111,7 +110,7 @@ ax_y.set_xlabel("phi per row of cells at the end")
 ax_y.set_ylabel("y (mm)")
 ax_y.set_ylim(4.0, 5.2)
 fig.suptitle(r"Loose avalanche ($\phi_o$ = 0.561): the late pore pressure with "
-             "the surface cell read as packed and a sharp surface (three "
+             "the surface cell read as packed and a sharp surface (two "
              "meshes), and with the closures of its mean phi")
 fig.tight_layout()
 fig.savefig(png, dpi=120)

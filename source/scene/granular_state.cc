@@ -49,11 +49,14 @@ namespace dilatant
       "viscous number (frictional viscosity and dilatancy law); the cell's "
       "mean solid pressure is p_c + f w(phi_e) g(f) p_ss (g: 'Granular "
       "rheology/Surface cell fill threshold'). Inside a packing phi_e = phi "
-      "and both are p_c + w(phi) p_ss. 'cell mean': phi_e = phi everywhere: "
-      "a partly filled surface cell cannot carry its weight by its solid "
-      "pressure. Experimental: 'packed part' drains the loose avalanche's "
-      "pore pressure on 20 and 80 rows but not on 40, and its dense layers "
-      "stop in Newton within a minute (doc/model.md, 'Surface cells').");
+      "and both are p_c + w(phi) p_ss. The packing of a surface cell is the "
+      "top of the packing below it: its p_ss is held to at most the p_ss of "
+      "the cell below, in the cell's share s. 'cell mean': phi_e = phi "
+      "everywhere: a partly filled surface cell cannot carry its weight by "
+      "its solid pressure. Experimental; use it with 'Surface transport = "
+      "sharp surface', with which the loose avalanche's pore pressure drains "
+      "on 20 and 40 rows and the dense layers no longer stop in Newton "
+      "(doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 
