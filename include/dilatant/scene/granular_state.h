@@ -117,6 +117,7 @@ namespace dilatant
 
   private:
     double uniform_plastic_fraction = 0;
+    /** Unit gravity of the last update_surface_packing(), for the p_ss cap. */
     dealii::Tensor<1, dim> surface_down;
   };
 } // namespace dilatant
