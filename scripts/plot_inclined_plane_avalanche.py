@@ -140,11 +140,14 @@ ax_y.set_xlabel("u_s per row of cells at the end (mm/s)")
 ax_y.set_ylabel("y (mm)")
 ax_y.set_title(r"lines: steady $\mu(I_v)$ profile, $\phi = \phi_\infty$, p = 0", fontsize=9)
 ax_y.legend(fontsize=7)
-fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five initial packings")
+fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five initial packings"
+             + (", surface cells packed, sharp surface" if packed_surface else ""))
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
 write_series(os.path.splitext(png)[0] + "_series.tsv",
              "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm): solid velocity along the slope at y = 4.7 mm "
-             "and basal excess pore pressure at (0.175 mm, 0), written by scripts/plot_inclined_plane_avalanche.py",
+             "and basal excess pore pressure at (0.175 mm, 0), written by scripts/plot_inclined_plane_avalanche.py"
+             + (" --packed-surface (Surface cell closures = packed part, Surface transport = sharp surface)"
+                if packed_surface else ""),
              series_header, series_columns)
