@@ -20,8 +20,14 @@ and plots model lines over the measured points; prints a table of both at
 chosen times, and writes the computed series as a table (tab-separated,
 next to the PNG, same name with _series.tsv). Runs are kept in the work directory and reused.
 
-  scripts/compare_inclined_plane_avalanche_measurements.py MEASUREMENTS
-      [build/dilatant] [png] [work directory] [end time (s)]
+  scripts/compare_inclined_plane_avalanche_measurements.py [--packed-surface]
+      MEASUREMENTS [build/dilatant] [png] [work directory] [end time (s)]
+
+With --packed-surface the runs read the surface cells as packed
+('Two-phase flow/Surface cell closures = packed part') and move phi with
+the sharp surface ('Surface transport = sharp surface'), as
+scripts/plot_inclined_plane_avalanche.py --packed-surface does; the figure,
+the series and the runs then carry '_packed_surface' in their names.
 """
 import concurrent.futures
 import glob
@@ -41,14 +47,20 @@ from scene_variant import run_cached, write_variant
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-if len(sys.argv) < 2:
+packed_surface = "--packed-surface" in sys.argv[1:]
+args = [a for a in sys.argv[1:] if a != "--packed-surface"]
+suffix = "_packed_surface" if packed_surface else ""
+if len(args) < 1:
     sys.exit(__doc__)
-measurements = sys.argv[1]
-exe = sys.argv[2] if len(sys.argv) > 2 else os.path.join(root, "build", "dilatant")
-png = sys.argv[3] if len(sys.argv) > 3 else os.path.join(
-    root, "doc", "validation", "inclined_plane_avalanche_measurements.png")
-work = sys.argv[4] if len(sys.argv) > 4 else os.path.join(
-    root, "build", "inclined_plane_avalanche_measured_runs")
+measurements = args[0]
+exe = args[1] if len(args) > 1 else os.path.join(root, "build", "dilatant")
+png = args[2] if len(args) > 2 else os.path.join(
+    root, "doc", "validation", "inclined_plane_avalanche_measurements%s.png" % suffix)
+work = args[3] if len(args) > 3 else os.path.join(
+    root, "build", "inclined_plane_avalanche_measured%s_runs" % suffix)
+surface_entries = {
+    "Two-phase flow/Surface cell closures": "packed part",
+    "Two-phase flow/Surface transport": "sharp surface"} if packed_surface else {}
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 
 
@@ -67,7 +79,7 @@ for v_file in sorted(glob.glob(os.path.join(measurements, "v_t_exp_*.txt"))):
     packings[float("0." + tag)] = (read_series(v_file), read_series(p_file))
 if not packings:
     sys.exit("%s: no files v_t_exp_*.txt" % measurements)
-end_time = float(sys.argv[5]) if len(sys.argv) > 5 else max(
+end_time = float(args[4]) if len(args) > 4 else max(
     max(v[0][-1], p[0][-1]) for v, p in packings.values())
 end_time = float("%.3g" % np.ceil(end_time))
 os.makedirs(work, exist_ok=True)
@@ -114,7 +126,8 @@ def run(phi_0):
         "Time stepping/End time": "%g" % end_time,
         "Time stepping/Time step": 0.05,
         "Time stepping/Maximum step cuts": 8,
-        "Field output/Time between field output": "%g" % end_time}, end_time)
+        "Field output/Time between field output": "%g" % end_time,
+        **surface_entries}, end_time)
 
 
 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
@@ -190,11 +203,14 @@ ax_p.set_xlabel("time (s)")
 ax_p.set_ylabel("basal excess pore pressure (Pa)")
 ax_p.set_xlim(0, end_time)
 fig.suptitle("Avalanche down 25$^\\circ$: measured (points, Pailha et al. 2008) and "
-             "computed (lines; u_s at y = 4.7 mm, p at the bed)")
+             "computed (lines; u_s at y = 4.7 mm, p at the bed)"
+             + ("\nsurface cells packed, sharp surface" if packed_surface else ""))
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
 write_series(os.path.splitext(png)[0] + "_series.tsv",
              "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm) at the initial packings of Pailha et al. (2008): solid velocity along the slope at y "
-             "= 4.7 mm and basal excess pore pressure at (0.175 mm, 0), computed, written by scripts/compare_inclined_plane_avalanche_measurements.py",
+             "= 4.7 mm and basal excess pore pressure at (0.175 mm, 0), computed, written by scripts/compare_inclined_plane_avalanche_measurements.py"
+             + (" --packed-surface (Surface cell closures = packed part, Surface transport = sharp surface)"
+                if packed_surface else ""),
              series_header, series_columns)
