@@ -2,6 +2,7 @@
 #include <dilatant/discretization/packing_surface.h>
 #include <dilatant/discretization/transport_system.h>
 #include <dilatant/discretization/vertical_neighbours.h>
+#include <dilatant/input_error.h>
 #include <dilatant/physics/strain_rate.h>
 #include <dilatant/scene/granular_state.h>
 
@@ -57,6 +58,18 @@ namespace dilatant
       "sharp surface', with which the loose avalanche's pore pressure drains "
       "on 20 and 40 rows and the dense layers no longer stop in Newton "
       "(doc/model.md, 'Surface cells').");
+    prm.declare_entry(
+      "Surface cell pressure cap",
+      "cell below",
+      Patterns::Selection("cell below|linear profile"),
+      "With 'Surface cell closures = packed part': the cap of the p_ss of a "
+      "surface cell, in its surface share s. 'cell below': the p_ss of the "
+      "cell below it. 'linear profile': the mean over the packed part of a "
+      "pressure that falls linearly from the p_ss of the cell below, at its "
+      "centre, to 0 at the packing's surface, f/(1 + 2 f) of it on a uniform "
+      "mesh (f the packed fraction of the cell's height): in steady shear "
+      "the weight the packed part carries. Experimental (doc/model.md, "
+      "'Surface cells').");
     prm.leave_subsection();
   }
 
@@ -70,6 +83,11 @@ namespace dilatant
     dilatancy              = prm.get_bool("Dilatancy");
     shear_induced_pressure = prm.get_bool("Shear-induced pressure");
     packed_surface_cells   = prm.get("Surface cell closures") == "packed part";
+    linear_surface_cap     = prm.get("Surface cell pressure cap") == "linear profile";
+    require_entry(!linear_surface_cap || packed_surface_cells,
+                  "Two-phase flow/Surface cell pressure cap",
+                  prm.get("Surface cell pressure cap"),
+                  "needs 'Surface cell closures = packed part'");
     prm.leave_subsection();
   }
 
@@ -249,6 +267,8 @@ namespace dilatant
               if (packed_surface_cells && phi_e > phi_K)
                 {
                   std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
+                  // Heights along gravity of this cell and of the one below.
+                  double height = 0, height_below = 0;
                   const auto faces = faces_below_and_above(cell, surface_down);
                   for (const unsigned int k : {0u, 1u})
                     if (faces[k] >= 0)
@@ -258,10 +278,23 @@ namespace dilatant
                           n->get_dof_indices(neighbor_index);
                           pressures[k] = shear_pressure(neighbor_index[0]);
                           fractions[k] = std::max(double(phi[neighbor_index[0]]), 0.);
+                          if (k == 0)
+                            {
+                              const Point<dim> face = cell->face(faces[0])->center();
+                              height       = 2 * std::abs((face - cell->center()) * surface_down);
+                              height_below = 2 * std::abs((face - n->center()) * surface_down);
+                            }
                         }
                   if (pressures[0] >= 0 && fractions[1] >= 0)
-                    next_ss[i] = physics::surface_capped_shear_pressure(
-                      next_ss[i], pressures[0], partial_cell_surface_share(fractions[1], phi_K));
+                    {
+                      const double cap =
+                        linear_surface_cap ?
+                          physics::linear_surface_shear_pressure_cap(
+                            pressures[0], phi_K / phi_e, height, height_below) :
+                          pressures[0];
+                      next_ss[i] = physics::surface_capped_shear_pressure(
+                        next_ss[i], cap, partial_cell_surface_share(fractions[1], phi_K));
+                    }
                 }
               report.max_shear_pressure =
                 std::max(report.max_shear_pressure, double(next_ss[i]));

@@ -193,9 +193,6 @@ main()
               << '\n';
   }
 
-  // In a partly filled surface cell I_v reads the packing's pressure p_e =
-  // p_s + e (e fixed): at I = I_0 from p_e = 10 Pa with p_s = 5 Pa, |S| = 1:
-  // 0.595 - 0.085 * 5 / 10 = 0.5525 s; and against a central difference of
   // A surface cell's p_ss held to the cell below's in its surface share s,
   // (1 - s) p_ss + s min(p_ss, below): p_ss 5 over 2 Pa below: s = 1: 2,
   // s = 0.5: 3.5, s = 0 (inside a packing): 5; p_ss 1 under 2: 1.
@@ -204,6 +201,20 @@ main()
             << surface_capped_shear_pressure(5, 2, 0.5) << ", "
             << surface_capped_shear_pressure(5, 2, 0)
             << "; 1 over 2 Pa, s 1: " << surface_capped_shear_pressure(1, 2, 1) << '\n';
+  // The linear-profile cap, below (f h / 2) / (h_b / 2 + f h), 2 Pa below:
+  // h = h_b, f = 0.5: 2 * 0.25 / 1 = 0.5; f = 1 (a full cell under clear
+  // fluid): 2 * 0.5 / 1.5 = 0.666667 (its centre at 1/3 of the depth of the
+  // centre below); f = 0: 0; f = 1.2 clamped to 1: 0.666667; h_b = 2 h,
+  // f = 0.5: 2 * 0.25 / 1.5 = 0.333333.
+  std::cout << "linear-profile cap, 2 Pa below, f 0.5, 1, 0, 1.2, and h_b = 2 h at f 0.5: "
+            << linear_surface_shear_pressure_cap(2, 0.5, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 1, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 0, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 1.2, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 0.5, 1, 2) << '\n';
+  // In a partly filled surface cell I_v reads the packing's pressure p_e =
+  // p_s + e (e fixed): at I = I_0 from p_e = 10 Pa with p_s = 5 Pa, |S| = 1:
+  // 0.595 - 0.085 * 5 / 10 = 0.5525 s; and against a central difference of
   // rho_s nu_s(mu(I_v(p_s + e)), p_s) at |S| = 0.05, p_s = 4, e = 6 Pa (the
   // I_v term scaled by p_s / p_e = 0.4, I_v as at 10 Pa above: (0.430074 - 0.4 *
   // 0.004998) / 0.05 = 8.56148 s).

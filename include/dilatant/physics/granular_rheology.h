@@ -371,6 +371,27 @@ namespace dilatant
       return (1 - share) * shear_pressure + share * std::min(shear_pressure, below);
     }
 
+    /**
+     * 'Surface cell pressure cap = linear profile': the cap of the p_ss of
+     * a surface cell, the packed part of which (the share @p fill f of its
+     * height @p height) tops the packing of the cell below (height
+     * @p height_below, p_ss @p below at its centre). The packing's pressure
+     * falls linearly to 0 at its surface, a distance h_b/2 + f h above the
+     * centre below; the packed part's mean lies f h/2 below that surface:
+     *   below (f h / 2) / (h_b / 2 + f h)   (f / (1 + 2 f) for h_b = h).
+     * In steady shear p_ss carries the load, so this is the packed part's
+     * share of the weight above the centre below.
+     */
+    inline double
+    linear_surface_shear_pressure_cap(const double below,
+                                      const double fill,
+                                      const double height,
+                                      const double height_below)
+    {
+      const double f = std::clamp(fill, 0., 1.);
+      return below * (f * height / 2) / (height_below / 2 + f * height);
+    }
+
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */
     inline double
     equilibrium_solid_fraction(const GranularRheology &r, const double viscous_number)

@@ -53,6 +53,12 @@ namespace dilatant
      * physics::shear_pressure_weight); 'cell mean': at the cell's mean phi.
      */
     bool packed_surface_cells = false;
+    /**
+     * 'Surface cell pressure cap = linear profile': the p_ss of a surface
+     * cell is capped by physics::linear_surface_shear_pressure_cap of the
+     * cell below's instead of that p_ss itself.
+     */
+    bool linear_surface_cap = false;
 
     /**
      * The packed reading phi_e of every cell from the current phi of

@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Where the basal suction of the near-critical avalanche layer with the
+packed surface comes from (prm/verification/inclined_plane_avalanche.prm,
+phi_pl,0 = 0.537, 'Surface cell closures = packed part', 'Surface
+transport = sharp surface'): runs the layer to the end time (default
+400 s) on 40 and 20 rows, and on 20 rows with the trace of grains above the
+surface tied to the fluid (masking drag up to phi = 0.1, 1e8 kg m^-3 s^-1),
+and prints, from the last field output, the balance of the mixture normal
+to the bed in the rows of the layer: the solid pressure p_s = p_c + p_ss
+(the rows below the surface cell are full, f = 1, and in the network,
+w = 1) against the buoyant weight of the grains above the cell centre,
+(rho_s - rho_f) g cos(theta) * int phi (half of the own cell), and the
+excess pore pressure p, which should be the difference with its sign
+reversed; and the state of the surface cell and of the trace above it.
+Runs are kept in the work directory and reused when they reached the end
+time.
+  scripts/inclined_plane_avalanche_surface_balance.py [build/dilatant]
+      [end time (s)] [work directory]
+"""
+import concurrent.futures
+import glob
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from field_file import cell_rows
+from scene_variant import run_cached
+from statistics_file import read_statistics
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
+end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 400
+work = sys.argv[3] if len(sys.argv) > 3 else os.path.join(
+    root, "build", "inclined_plane_avalanche_surface_balance_runs")
+scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
+weight_per_phi = (2500.0 - 1041.0) * 9.81 * math.cos(math.radians(25))  # Pa/m
+
+common = {
+    "Initial state/Initial plastic solid fraction": 0.537,
+    "Two-phase flow/Maximum nonlinear iterations": 25,
+    "Time stepping/End time": "%g" % end_time,
+    "Time stepping/Time step": 0.05,
+    "Time stepping/Maximum step cuts": 8,
+    "Field output/Time between field output": 100,
+    "Two-phase flow/Surface cell closures": "packed part",
+    "Two-phase flow/Surface transport": "sharp surface"}
+variants = {
+    "40 rows": {},
+    "20 rows": {"Geometry/Y repetitions": 20},
+    "20 rows, trace masked": {
+        "Geometry/Y repetitions": 20,
+        "Two-phase flow/Clear fluid/Masking solid fraction": 0.1,
+        "Two-phase flow/Clear fluid/Masking drag coefficient": 1e8},
+}
+
+
+def directory(name):
+    return os.path.join(work, name.replace(", ", "_").replace(" ", "_"))
+
+
+def run(name):
+    run_cached(exe, scene, directory(name), dict(common, **variants[name]), end_time)
+
+
+os.makedirs(work, exist_ok=True)
+with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+    list(pool.map(run, variants))
+
+print("phi_pl,0 = 0.537 at t = %g s (last field output)" % end_time)
+print("| run | basal p (Pa) | p_s - weight in the layer's rows (Pa), bottom / below the surface cell "
+      "| p there (Pa) | largest p + p_s - weight in those rows (Pa) | surface cell: phi, p (Pa) "
+      "| trace above: phi, u_s,y (m/s), p (Pa) | u_s(4.7 mm) (m/s) |")
+print("|---|---|---|---|---|---|---|---|")
+for name in variants:
+    out = directory(name)
+    stats = read_statistics(os.path.join(out, "statistics"))
+    at = np.argmin(abs(stats["Time (s)"] - end_time))
+    fields = sorted(glob.glob(os.path.join(out, "fields", "fields_*.0.vtu")))
+    # the last file at or before the end time: outputs every 100 s
+    last = fields[int(round(end_time / 100))]
+    y, phi, p_c, p_ss, p, u_sy = cell_rows(last, [
+        "solid_fraction", "contact_pressure", "shear_induced_pressure",
+        "pore_pressure", "solid_velocity:1"]).T
+    h = y[1] - y[0]
+    weight = weight_per_phi * h * phi
+    above = np.array([weight[i] / 2 + weight[i + 1:].sum() for i in range(len(y))])
+    top = np.nonzero(phi > 1e-3)[0][-1]        # the trace above the surface
+    surface = top - 1
+    layer = np.arange(0, surface)               # full rows in the network
+    excess = p_c + p_ss - above
+    print("| %s | %.4f | %.4f / %.4f | %.4f / %.4f | %.1e | %.4f, %.4f | %.4f, %.1e, %.4f | %.4e |" % (
+        name, stats["Pore pressure at (0.000175, 0) (Pa)"][at],
+        excess[0], excess[surface - 1], p[0], p[surface - 1],
+        np.max(abs(p[layer] + excess[layer])), phi[surface], p[surface],
+        phi[top], u_sy[top], p[top],
+        stats["Solid velocity x at (0.000175, 0.0047) (m/s)"][at]))
