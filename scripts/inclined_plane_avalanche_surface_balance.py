@@ -5,7 +5,9 @@ phi_pl,0 = 0.537, 'Surface cell closures = packed part', 'Surface
 transport = sharp surface'): runs the layer to the end time (default
 400 s) on 40 and 20 rows, and on 20 rows with the trace of grains above the
 surface tied to the fluid (masking drag up to phi = 0.1, 1e8 kg m^-3 s^-1),
-and prints, from the last field output, the balance of the mixture normal
+and on 40 and 20 rows with the p_ss of the surface cell capped by the
+linear profile to its surface ('Surface cell pressure cap = linear
+profile'), and prints, from the last field output, the balance of the mixture normal
 to the bed in the rows of the layer: the solid pressure p_s = p_c + p_ss
 (the rows below the surface cell are full, f = 1, and in the network,
 w = 1) against the buoyant weight of the grains above the cell centre,
@@ -54,11 +56,16 @@ variants = {
         "Geometry/Y repetitions": 20,
         "Two-phase flow/Clear fluid/Masking solid fraction": 0.1,
         "Two-phase flow/Clear fluid/Masking drag coefficient": 1e8},
+    "40 rows, linear-profile cap": {
+        "Two-phase flow/Surface cell pressure cap": "linear profile"},
+    "20 rows, linear-profile cap": {
+        "Geometry/Y repetitions": 20,
+        "Two-phase flow/Surface cell pressure cap": "linear profile"},
 }
 
 
 def directory(name):
-    return os.path.join(work, name.replace(", ", "_").replace(" ", "_"))
+    return os.path.join(work, name.replace(", ", "_").replace(" ", "_").replace("-", "_"))
 
 
 def run(name):

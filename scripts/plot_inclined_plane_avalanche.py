@@ -17,7 +17,10 @@ time (delete it to rerun).
 With --packed-surface the runs read the surface cells as packed
 ('Two-phase flow/Surface cell closures = packed part') and move phi with
 the sharp surface ('Surface transport = sharp surface'); the figure, the
-series and the runs then carry '_packed_surface' in their names.
+series and the runs then carry '_packed_surface' in their names. With
+--linear-cap as well, the p_ss of the surface cells is capped by the
+linear profile to their surface ('Surface cell pressure cap = linear
+profile'), and the names carry '_packed_surface_linear_cap'.
 """
 import concurrent.futures
 import math
@@ -36,8 +39,11 @@ from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 packed_surface = "--packed-surface" in sys.argv[1:]
-args = [a for a in sys.argv[1:] if a != "--packed-surface"]
-suffix = "_packed_surface" if packed_surface else ""
+linear_cap = "--linear-cap" in sys.argv[1:]
+if linear_cap and not packed_surface:
+    sys.exit("--linear-cap needs --packed-surface")
+args = [a for a in sys.argv[1:] if a not in ("--packed-surface", "--linear-cap")]
+suffix = ("_packed_surface" if packed_surface else "") + ("_linear_cap" if linear_cap else "")
 exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
 end_time = float(args[1]) if len(args) > 1 else 800
 png = args[2] if len(args) > 2 else os.path.join(
@@ -47,6 +53,8 @@ work = args[3] if len(args) > 3 else os.path.join(
 surface_entries = {
     "Two-phase flow/Surface cell closures": "packed part",
     "Two-phase flow/Surface transport": "sharp surface"} if packed_surface else {}
+if linear_cap:
+    surface_entries["Two-phase flow/Surface cell pressure cap"] = "linear profile"
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 plastic_fractions = (0.519, 0.537, 0.556, 0.566, 0.575)
 
@@ -141,7 +149,8 @@ ax_y.set_ylabel("y (mm)")
 ax_y.set_title(r"lines: steady $\mu(I_v)$ profile, $\phi = \phi_\infty$, p = 0", fontsize=9)
 ax_y.legend(fontsize=7)
 fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five initial packings"
-             + (", surface cells packed, sharp surface" if packed_surface else ""))
+             + (", surface cells packed, sharp surface" if packed_surface else "")
+             + (", linear-profile cap" if linear_cap else ""))
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
@@ -149,5 +158,6 @@ write_series(os.path.splitext(png)[0] + "_series.tsv",
              "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm): solid velocity along the slope at y = 4.7 mm "
              "and basal excess pore pressure at (0.175 mm, 0), written by scripts/plot_inclined_plane_avalanche.py"
              + (" --packed-surface (Surface cell closures = packed part, Surface transport = sharp surface)"
-                if packed_surface else ""),
+                if packed_surface else "")
+             + (" --linear-cap (Surface cell pressure cap = linear profile)" if linear_cap else ""),
              series_header, series_columns)
