@@ -43,7 +43,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import run_cached, write_variant
+from scene_variant import PACKED_SURFACE, run_cached, write_variant
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -58,9 +58,7 @@ png = args[2] if len(args) > 2 else os.path.join(
     root, "doc", "validation", "inclined_plane_avalanche_measurements%s.png" % suffix)
 work = args[3] if len(args) > 3 else os.path.join(
     root, "build", "inclined_plane_avalanche_measured%s_runs" % suffix)
-surface_entries = {
-    "Two-phase flow/Surface cell closures": "packed part",
-    "Two-phase flow/Surface transport": "sharp surface"} if packed_surface else {}
+surface_entries = dict(PACKED_SURFACE) if packed_surface else {}
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 
 

@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import run_cached
+from scene_variant import PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -46,8 +46,7 @@ common = {
     "Time stepping/Maximum step cuts": 8,
     "Field output/Time between field output": "%g" % min(100, end_time),
 }
-packed = {"Two-phase flow/Surface cell closures": "packed part",
-          "Two-phase flow/Surface transport": "sharp surface"}
+packed = dict(PACKED_SURFACE)
 variants = {
     "20 rows, packed, sharp": dict(packed, **{"Geometry/Y repetitions": 20}),
     "40 rows, packed, sharp": dict(packed),

@@ -29,7 +29,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from field_file import cell_rows
-from scene_variant import run_cached
+from scene_variant import PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -47,8 +47,7 @@ common = {
     "Time stepping/Time step": 0.05,
     "Time stepping/Maximum step cuts": 8,
     "Field output/Time between field output": 100,
-    "Two-phase flow/Surface cell closures": "packed part",
-    "Two-phase flow/Surface transport": "sharp surface"}
+    **PACKED_SURFACE}
 variants = {
     "40 rows": {},
     "20 rows": {"Geometry/Y repetitions": 20},

@@ -34,7 +34,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import run_cached
+from scene_variant import PACKED_SURFACE, run_cached
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -50,9 +50,7 @@ png = args[2] if len(args) > 2 else os.path.join(
     root, "doc", "verification", "inclined_plane_avalanche%s.png" % suffix)
 work = args[3] if len(args) > 3 else os.path.join(
     root, "build", "inclined_plane_avalanche%s_runs" % suffix)
-surface_entries = {
-    "Two-phase flow/Surface cell closures": "packed part",
-    "Two-phase flow/Surface transport": "sharp surface"} if packed_surface else {}
+surface_entries = dict(PACKED_SURFACE) if packed_surface else {}
 if linear_cap:
     surface_entries["Two-phase flow/Surface cell pressure cap"] = "linear profile"
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")

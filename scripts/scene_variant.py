@@ -5,6 +5,13 @@ import subprocess
 
 from statistics_file import read_statistics
 
+# The experimental reading of the surface of a packing: the surface cells
+# read as packed and phi moved with the sharp surface (doc/model.md,
+# "Surface cells", "Transport of phi").
+PACKED_SURFACE = {
+    "Two-phase flow/Surface cell closures": "packed part",
+    "Two-phase flow/Surface transport": "sharp surface"}
+
 
 def write_variant(path, scene, output_directory, entries):
     """Write to path: 'include scene', the output directory, and entries
