@@ -7,7 +7,8 @@ transport = sharp surface'): runs the layer to the end time (default
 surface tied to the fluid (masking drag up to phi = 0.1, 1e8 kg m^-3 s^-1),
 and on 40 and 20 rows with the p_ss of the surface cell capped by the
 linear profile to its surface ('Surface cell pressure cap = linear
-profile'), and prints, from the last field output, the balance of the mixture normal
+profile'), and the loose layer (phi_pl,0 = 0.519) on 40 rows with the
+cell-below cap, and prints, from the last field output, the balance of the mixture normal
 to the bed in the rows of the layer: the solid pressure p_s = p_c + p_ss
 (the rows below the surface cell are full, f = 1, and in the network,
 w = 1) against the buoyant weight of the grains above the cell centre,
@@ -60,6 +61,8 @@ variants = {
     "20 rows, linear-profile cap": {
         "Geometry/Y repetitions": 20,
         "Two-phase flow/Surface cell pressure cap": "linear profile"},
+    "40 rows, loose layer": {
+        "Initial state/Initial plastic solid fraction": 0.519},
 }
 
 
@@ -75,10 +78,10 @@ os.makedirs(work, exist_ok=True)
 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
     list(pool.map(run, variants))
 
-print("phi_pl,0 = 0.537 at t = %g s (last field output)" % end_time)
+print("phi_pl,0 = 0.537 unless said, at t = %g s (last field output)" % end_time)
 print("| run | basal p (Pa) | p_s - weight in the layer's rows (Pa), bottom / below the surface cell "
       "| p there (Pa) | largest p + p_s - weight in those rows (Pa) | surface cell: phi, p (Pa) "
-      "| trace above: phi, u_s,y (m/s), p (Pa) | u_s(4.7 mm) (m/s) |")
+      "| the cell above: phi, u_s,y (m/s, 0 below phi = 1e-3), p (Pa) | u_s(4.7 mm) (m/s) |")
 print("|---|---|---|---|---|---|---|---|")
 for name in variants:
     out = directory(name)
@@ -93,13 +96,13 @@ for name in variants:
     h = y[1] - y[0]
     weight = weight_per_phi * h * phi
     above = np.array([weight[i] / 2 + weight[i + 1:].sum() for i in range(len(y))])
-    top = np.nonzero(phi > 1e-3)[0][-1]        # the trace above the surface
-    surface = top - 1
+    surface = np.nonzero(phi > 0.1)[0][-1]      # the top cell of the packing
+    top = surface + 1                           # the trace above it, if any
     layer = np.arange(0, surface)               # full rows in the network
     excess = p_c + p_ss - above
     print("| %s | %.4f | %.4f / %.4f | %.4f / %.4f | %.1e | %.4f, %.4f | %.4f, %.1e, %.4f | %.4e |" % (
         name, stats["Pore pressure at (0.000175, 0) (Pa)"][at],
         excess[0], excess[surface - 1], p[0], p[surface - 1],
         np.max(abs(p[layer] + excess[layer])), phi[surface], p[surface],
-        phi[top], u_sy[top], p[top],
+        phi[top], u_sy[top] if phi[top] > 1e-3 else 0., p[top],
         stats["Solid velocity x at (0.000175, 0.0047) (m/s)"][at]))
