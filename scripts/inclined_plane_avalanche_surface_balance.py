@@ -3,7 +3,7 @@
 packed surface comes from (prm/verification/inclined_plane_avalanche.prm,
 phi_pl,0 = 0.537, 'Surface cell closures = packed part', 'Surface
 transport = sharp surface'): runs the layer to the end time (default
-400 s) on 40 and 20 rows, and on 20 rows with the trace of grains above the
+400 s) on 40, 20 and 80 rows, and on 20 rows with the trace of grains above the
 surface tied to the fluid (masking drag up to phi = 0.1, 1e8 kg m^-3 s^-1),
 and on 40 and 20 rows with the p_ss of the surface cell capped by the
 linear profile to its surface ('Surface cell pressure cap = linear
@@ -52,6 +52,7 @@ common = {
 variants = {
     "40 rows": {},
     "20 rows": {"Geometry/Y repetitions": 20},
+    "80 rows": {"Geometry/Y repetitions": 80},
     "20 rows, trace masked": {
         "Geometry/Y repetitions": 20,
         "Two-phase flow/Clear fluid/Masking solid fraction": 0.1,
