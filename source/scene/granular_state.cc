@@ -262,8 +262,10 @@ namespace dilatant
               // the cell below it: its p_ss (which grows with the shear
               // rate, here that of a cell mostly of clear fluid) at most
               // the p_ss of that cell (its value before the step's
-              // sources), in the cell's surface share s (0 inside a
-              // packing, 1 under clear fluid).
+              // sources), or with 'linear profile' the mean over the packed
+              // part of a pressure falling linearly from it to the surface,
+              // in the cell's surface share s (0 inside a packing, 1 under
+              // clear fluid).
               if (packed_surface_cells && phi_e > phi_K)
                 {
                   std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
