@@ -61,3 +61,13 @@ def cell_rows(path, names, points_per_cell=9):
         values = values[middle::points_per_cell]
         rows.append(np.array([values[y == h].mean() for h in heights]))
     return np.array(rows).T
+
+
+def output_at(run_directory, time):
+    """The field output of a run nearest to time, from its fields.pvd:
+    (path of the rank-0 .vtu file, its time)."""
+    pvd = open(run_directory + "/fields.pvd").read()
+    outputs = [(float(t), f) for t, f in re.findall(
+        r'<DataSet timestep="([^"]+)"[^>]* file="([^"]+)\.pvtu"', pvd)]
+    t, name = min(outputs, key=lambda o: abs(o[0] - time))
+    return "%s/%s.0.vtu" % (run_directory, name), t

@@ -21,7 +21,6 @@ time.
       [end time (s)] [work directory]
 """
 import concurrent.futures
-import glob
 import math
 import os
 import sys
@@ -29,7 +28,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from field_file import cell_rows
+from field_file import cell_rows, output_at
 from scene_variant import PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
@@ -79,7 +78,7 @@ os.makedirs(work, exist_ok=True)
 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
     list(pool.map(run, variants))
 
-print("phi_pl,0 = 0.537 unless said, at t = %g s (last field output)" % end_time)
+print("phi_pl,0 = 0.537 unless said, at t = %g s (the field output nearest to it)" % end_time)
 print("| run | basal p (Pa) | p_s - weight in the layer's rows (Pa), bottom / below the surface cell "
       "| p there (Pa) | largest p + p_s - weight in those rows (Pa) | surface cell: phi, p (Pa) "
       "| the cell above: phi, u_s,y (m/s, 0 below phi = 1e-3), p (Pa) | u_s(4.7 mm) (m/s) |")
@@ -88,9 +87,9 @@ for name in variants:
     out = directory(name)
     stats = read_statistics(os.path.join(out, "statistics"))
     at = np.argmin(abs(stats["Time (s)"] - end_time))
-    fields = sorted(glob.glob(os.path.join(out, "fields", "fields_*.0.vtu")))
-    # the last file at or before the end time: outputs every 100 s
-    last = fields[int(round(end_time / 100))]
+    last, last_time = output_at(out, end_time)
+    if abs(last_time - end_time) > 0.1:
+        sys.exit("%s: no field output near t = %g s" % (out, end_time))
     y, phi, p_c, p_ss, p, u_sy = cell_rows(last, [
         "solid_fraction", "contact_pressure", "shear_induced_pressure",
         "pore_pressure", "solid_velocity:1"]).T
