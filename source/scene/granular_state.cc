@@ -64,12 +64,13 @@ namespace dilatant
       Patterns::Selection("cell below|linear profile"),
       "With 'Surface cell closures = packed part': the cap of the p_ss of a "
       "surface cell, in its surface share s. 'cell below': the p_ss of the "
-      "cell below it. 'linear profile': the mean over the packed part of a "
-      "pressure that falls linearly from the p_ss of the cell below, at its "
-      "centre, to 0 at the packing's surface, f/(1 + 2 f) of it on a uniform "
-      "mesh (f the packed fraction of the cell's height): in steady shear "
-      "the weight the packed part carries. Experimental (doc/model.md, "
-      "'Surface cells').");
+      "cell below it. 'linear profile': under clear fluid, the mean over the "
+      "packed part of a pressure that falls linearly from the p_ss of the "
+      "cell below, at its centre, to 0 at the packing's surface, r = f/(1 + "
+      "2 f) of it on a uniform mesh (f the packed fraction of the cell's "
+      "height): in steady shear the weight the packed part carries; where "
+      "more grains lie on the cell, the p_ss below: (1 - s + s r) times it. "
+      "Experimental (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 
@@ -263,9 +264,10 @@ namespace dilatant
               // rate, here that of a cell mostly of clear fluid) at most
               // the p_ss of that cell (its value before the step's
               // sources), or with 'linear profile' the mean over the packed
-              // part of a pressure falling linearly from it to the surface,
-              // in the cell's surface share s (0 inside a packing, 1 under
-              // clear fluid).
+              // part of a pressure falling linearly from it to the surface
+              // (blended with the cell below's by the share of the top
+              // covered by grains), in the cell's surface share s (0 inside
+              // a packing, 1 under clear fluid).
               if (packed_surface_cells && phi_e > phi_K)
                 {
                   std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
@@ -289,13 +291,15 @@ namespace dilatant
                         }
                   if (pressures[0] >= 0 && fractions[1] >= 0)
                     {
+                      const double share =
+                        partial_cell_surface_share(fractions[1], phi_K);
                       const double cap =
                         linear_surface_cap ?
                           physics::linear_surface_shear_pressure_cap(
-                            pressures[0], phi_K / phi_e, height, height_below) :
+                            pressures[0], phi_K / phi_e, share, height, height_below) :
                           pressures[0];
-                      next_ss[i] = physics::surface_capped_shear_pressure(
-                        next_ss[i], cap, partial_cell_surface_share(fractions[1], phi_K));
+                      next_ss[i] =
+                        physics::surface_capped_shear_pressure(next_ss[i], cap, share);
                     }
                 }
               report.max_shear_pressure =

@@ -201,17 +201,26 @@ main()
             << surface_capped_shear_pressure(5, 2, 0.5) << ", "
             << surface_capped_shear_pressure(5, 2, 0)
             << "; 1 over 2 Pa, s 1: " << surface_capped_shear_pressure(1, 2, 1) << '\n';
-  // The linear-profile cap, below (f h / 2) / (h_b / 2 + f h), 2 Pa below:
-  // h = h_b, f = 0.5: 2 * 0.25 / 1 = 0.5; f = 1 (a full cell under clear
-  // fluid): 2 * 0.5 / 1.5 = 0.666667 (its centre at 1/3 of the depth of the
-  // centre below); f = 0: 0; f = 1.2 clamped to 1: 0.666667; h_b = 2 h,
-  // f = 0.5: 2 * 0.25 / 1.5 = 0.333333.
-  std::cout << "linear-profile cap, 2 Pa below, f 0.5, 1, 0, 1.2, and h_b = 2 h at f 0.5: "
-            << linear_surface_shear_pressure_cap(2, 0.5, 1, 1) << ", "
-            << linear_surface_shear_pressure_cap(2, 1, 1, 1) << ", "
-            << linear_surface_shear_pressure_cap(2, 0, 1, 1) << ", "
-            << linear_surface_shear_pressure_cap(2, 1.2, 1, 1) << ", "
-            << linear_surface_shear_pressure_cap(2, 0.5, 1, 2) << '\n';
+  // The linear-profile cap under clear fluid (s = 1), below (f h / 2) /
+  // (h_b / 2 + f h), 2 Pa below: h = h_b, f = 0.5: 2 * 0.25 / 1 = 0.5; f = 1
+  // (a full cell under clear fluid): 2 * 0.5 / 1.5 = 0.666667 (its centre at
+  // 1/3 of the depth of the centre below); f = 0: 0; f = 1.2 clamped to 1:
+  // 0.666667; h_b = 2 h, f = 0.5: 2 * 0.25 / 1.5 = 0.333333.
+  std::cout << "linear-profile cap, 2 Pa below, s 1, f 0.5, 1, 0, 1.2, and h_b = 2 h at f 0.5: "
+            << linear_surface_shear_pressure_cap(2, 0.5, 1, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 1, 1, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 0, 1, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 1.2, 1, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 0.5, 1, 1, 2) << '\n';
+  // Blended by the surface share s, below ((1 - s) + s r), f = 1, h = h_b (r
+  // = 1/3): s = 0 (grains on the whole top): 2; s = 0.5: 2 (0.5 + 1/6) =
+  // 1.333333; s = 0.25: 2 (0.75 + 1/12) = 1.666667; s = 1.5 clamped to 1:
+  // 0.666667.
+  std::cout << "linear-profile cap, 2 Pa below, f 1, s 0, 0.5, 0.25, 1.5: "
+            << linear_surface_shear_pressure_cap(2, 1, 0, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 1, 0.5, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 1, 0.25, 1, 1) << ", "
+            << linear_surface_shear_pressure_cap(2, 1, 1.5, 1, 1) << '\n';
   // In a partly filled surface cell I_v reads the packing's pressure p_e =
   // p_s + e (e fixed): at I = I_0 from p_e = 10 Pa with p_s = 5 Pa, |S| = 1:
   // 0.595 - 0.085 * 5 / 10 = 0.5525 s; and against a central difference of

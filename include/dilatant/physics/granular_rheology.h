@@ -375,21 +375,30 @@ namespace dilatant
      * 'Surface cell pressure cap = linear profile': the cap of the p_ss of
      * a surface cell, the packed part of which (the share @p fill f of its
      * height @p height) tops the packing of the cell below (height
-     * @p height_below, p_ss @p below at its centre). The packing's pressure
-     * falls linearly to 0 at its surface, a distance h_b/2 + f h above the
-     * centre below; the packed part's mean lies f h/2 below that surface:
-     *   below (f h / 2) / (h_b / 2 + f h)   (f / (1 + 2 f) for h_b = h).
-     * In steady shear p_ss carries the load, so this is the packed part's
-     * share of the weight above the centre below.
+     * @p height_below, p_ss @p below at its centre). Under clear fluid the
+     * packing's pressure falls linearly to 0 at its surface, a distance
+     * h_b/2 + f h above the centre below, and the packed part's mean lies
+     * f h/2 below that surface: r = (f h / 2) / (h_b / 2 + f h) (f / (1 +
+     * 2 f) for h_b = h). In steady shear p_ss carries the load, so below r
+     * is the packed part's share of the weight above the centre below.
+     * That holds in the cell's surface share @p share s (1 under clear
+     * fluid); where more packing lies on the cell (1 - s) the pressure
+     * does not fall to 0 at its top, and only the cell below bounds it:
+     *   below ((1 - s) + s r).
+     * Without that blend a graded surface (phi falling over several rows)
+     * held every row to r of the row below, far under its load.
      */
     inline double
     linear_surface_shear_pressure_cap(const double below,
                                       const double fill,
+                                      const double share,
                                       const double height,
                                       const double height_below)
     {
       const double f = std::clamp(fill, 0., 1.);
-      return below * (f * height / 2) / (height_below / 2 + f * height);
+      const double s = std::clamp(share, 0., 1.);
+      const double r = (f * height / 2) / (height_below / 2 + f * height);
+      return below * ((1 - s) + s * r);
     }
 
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */

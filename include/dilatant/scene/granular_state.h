@@ -56,7 +56,7 @@ namespace dilatant
     /**
      * 'Surface cell pressure cap = linear profile': the p_ss of a surface
      * cell is capped by physics::linear_surface_shear_pressure_cap of the
-     * cell below's instead of that p_ss itself.
+     * cell below's p_ss, in its surface share, instead of that p_ss itself.
      */
     bool linear_surface_cap = false;
 
