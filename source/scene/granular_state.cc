@@ -61,7 +61,7 @@ namespace dilatant
     prm.declare_entry(
       "Surface cell pressure cap",
       "cell below",
-      Patterns::Selection("cell below|linear profile"),
+      Patterns::Selection("cell below|linear profile|cell weight"),
       "With 'Surface cell closures = packed part': the cap of the p_ss of a "
       "surface cell, in its surface share s. 'cell below': the p_ss of the "
       "cell below it. 'linear profile': under clear fluid, the mean over the "
@@ -70,7 +70,10 @@ namespace dilatant
       "2 f) of it on a uniform mesh (f the packed fraction of the cell's "
       "height): in steady shear the weight the packed part carries; where "
       "more grains lie on the cell, the p_ss below: (1 - s + s r) times it. "
-      "Experimental (doc/model.md, 'Surface cells').");
+      "'cell weight': as 'linear profile', with r such that the cell's mean "
+      "solid pressure is the weight above its centre of its grains spread "
+      "over the cell, as the discretisation spreads them: r = 1/(1 + 2 f) on "
+      "a uniform mesh. Experimental (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 
@@ -84,8 +87,11 @@ namespace dilatant
     dilatancy              = prm.get_bool("Dilatancy");
     shear_induced_pressure = prm.get_bool("Shear-induced pressure");
     packed_surface_cells   = prm.get("Surface cell closures") == "packed part";
-    linear_surface_cap     = prm.get("Surface cell pressure cap") == "linear profile";
-    require_entry(!linear_surface_cap || packed_surface_cells,
+    const std::string cap  = prm.get("Surface cell pressure cap");
+    surface_cap = cap == "linear profile" ? SurfaceCap::linear_profile :
+                  cap == "cell weight"    ? SurfaceCap::cell_weight :
+                                            SurfaceCap::cell_below;
+    require_entry(surface_cap == SurfaceCap::cell_below || packed_surface_cells,
                   "Two-phase flow/Surface cell pressure cap",
                   prm.get("Surface cell pressure cap"),
                   "needs 'Surface cell closures = packed part'");
@@ -264,8 +270,10 @@ namespace dilatant
               // rate, here that of a cell mostly of clear fluid) at most
               // the p_ss of that cell (its value before the step's
               // sources), or with 'linear profile' the mean over the packed
-              // part of a pressure falling linearly from it to the surface
-              // (blended with the cell below's by the share of the top
+              // part of a pressure falling linearly from it to the surface,
+              // or with 'cell weight' the share of it that makes the cell's
+              // mean solid pressure the weight above its centre (both
+              // blended with the cell below's by the share of the top
               // covered by grains), in the cell's surface share s (0 inside
               // a packing, 1 under clear fluid).
               if (packed_surface_cells && phi_e > phi_K)
@@ -293,11 +301,13 @@ namespace dilatant
                     {
                       const double share =
                         partial_cell_surface_share(fractions[1], phi_K);
-                      const double cap =
-                        linear_surface_cap ?
-                          physics::linear_surface_shear_pressure_cap(
-                            pressures[0], phi_K / phi_e, share, height, height_below) :
-                          pressures[0];
+                      double cap = pressures[0];
+                      if (surface_cap == SurfaceCap::linear_profile)
+                        cap = physics::linear_surface_shear_pressure_cap(
+                          pressures[0], phi_K / phi_e, share, height, height_below);
+                      else if (surface_cap == SurfaceCap::cell_weight)
+                        cap = physics::cell_weight_surface_shear_pressure_cap(
+                          pressures[0], phi_K, phi_e, fractions[0], share, height, height_below);
                       next_ss[i] =
                         physics::surface_capped_shear_pressure(next_ss[i], cap, share);
                     }

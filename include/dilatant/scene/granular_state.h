@@ -54,11 +54,17 @@ namespace dilatant
      */
     bool packed_surface_cells = false;
     /**
-     * 'Surface cell pressure cap = linear profile': the p_ss of a surface
-     * cell is capped by physics::linear_surface_shear_pressure_cap of the
-     * cell below's p_ss, in its surface share, instead of that p_ss itself.
+     * 'Surface cell pressure cap': the p_ss of a surface cell is capped, in
+     * its surface share, by that of the cell below ('cell below'), or by
+     * physics::linear_surface_shear_pressure_cap ('linear profile') or
+     * physics::cell_weight_surface_shear_pressure_cap ('cell weight') of it.
      */
-    bool linear_surface_cap = false;
+    enum class SurfaceCap
+    {
+      cell_below,
+      linear_profile,
+      cell_weight
+    } surface_cap = SurfaceCap::cell_below;
 
     /**
      * The packed reading phi_e of every cell from the current phi of
