@@ -20,7 +20,10 @@ the sharp surface ('Surface transport = sharp surface'); the figure, the
 series and the runs then carry '_packed_surface' in their names. With
 --linear-cap as well, the p_ss of the surface cells is capped by the
 linear profile to their surface ('Surface cell pressure cap = linear
-profile'), and the names carry '_packed_surface_linear_cap'.
+profile'), and the names carry '_packed_surface_linear_cap'; with
+--cell-weight-cap instead, by the weight of the cell's grains spread over
+the cell ('Surface cell pressure cap = cell weight'), and the names carry
+'_packed_surface_cell_weight_cap'.
 """
 import concurrent.futures
 import math
@@ -39,11 +42,13 @@ from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 packed_surface = "--packed-surface" in sys.argv[1:]
-linear_cap = "--linear-cap" in sys.argv[1:]
-if linear_cap and not packed_surface:
-    sys.exit("--linear-cap needs --packed-surface")
-args = [a for a in sys.argv[1:] if a not in ("--packed-surface", "--linear-cap")]
-suffix = ("_packed_surface" if packed_surface else "") + ("_linear_cap" if linear_cap else "")
+caps = {"--linear-cap": "linear profile", "--cell-weight-cap": "cell weight"}
+cap = [a for a in sys.argv[1:] if a in caps]
+if len(cap) > 1 or (cap and not packed_surface):
+    sys.exit("one of %s, with --packed-surface" % ", ".join(caps))
+args = [a for a in sys.argv[1:] if a != "--packed-surface" and a not in caps]
+suffix = ("_packed_surface" if packed_surface else "") + (
+    cap[0][1:].replace("-", "_") if cap else "")
 exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
 end_time = float(args[1]) if len(args) > 1 else 800
 png = args[2] if len(args) > 2 else os.path.join(
@@ -51,8 +56,8 @@ png = args[2] if len(args) > 2 else os.path.join(
 work = args[3] if len(args) > 3 else os.path.join(
     root, "build", "inclined_plane_avalanche%s_runs" % suffix)
 surface_entries = dict(PACKED_SURFACE) if packed_surface else {}
-if linear_cap:
-    surface_entries["Two-phase flow/Surface cell pressure cap"] = "linear profile"
+if cap:
+    surface_entries["Two-phase flow/Surface cell pressure cap"] = caps[cap[0]]
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 plastic_fractions = (0.519, 0.537, 0.556, 0.566, 0.575)
 
@@ -148,7 +153,7 @@ ax_y.set_title(r"lines: steady $\mu(I_v)$ profile, $\phi = \phi_\infty$, p = 0",
 ax_y.legend(fontsize=7)
 fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five initial packings"
              + (", surface cells packed, sharp surface" if packed_surface else "")
-             + (", linear-profile cap" if linear_cap else ""))
+             + (", surface cap: %s" % caps[cap[0]] if cap else ""))
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
@@ -157,5 +162,5 @@ write_series(os.path.splitext(png)[0] + "_series.tsv",
              "and basal excess pore pressure at (0.175 mm, 0), written by scripts/plot_inclined_plane_avalanche.py"
              + (" --packed-surface (Surface cell closures = packed part, Surface transport = sharp surface)"
                 if packed_surface else "")
-             + (" --linear-cap (Surface cell pressure cap = linear profile)" if linear_cap else ""),
+             + (" %s (Surface cell pressure cap = %s)" % (cap[0], caps[cap[0]]) if cap else ""),
              series_header, series_columns)
