@@ -70,10 +70,12 @@ namespace dilatant
       "2 f) of it on a uniform mesh (f the packed fraction of the cell's "
       "height): in steady shear the weight the packed part carries; where "
       "more grains lie on the cell, the p_ss below: (1 - s + s r) times it. "
-      "'cell weight': as 'linear profile', with r such that the cell's mean "
-      "solid pressure is the weight above its centre of its grains spread "
-      "over the cell, as the discretisation spreads them: r = 1/(1 + 2 f) on "
-      "a uniform mesh. Experimental (doc/model.md, 'Surface cells').");
+      "'cell weight': the share r of it that makes the cell's mean solid "
+      "pressure the weight above its centre of the grains spread over their "
+      "cells, as the discretisation spreads them (1/(1 + 2 f) on a uniform "
+      "mesh under clear fluid), with the grains of the cell above; in the "
+      "share of that cell that has more grains on it, the p_ss below. "
+      "Experimental (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 
@@ -125,6 +127,10 @@ namespace dilatant
     const auto &phi  = transport.solid_fraction();
     TrilinosWrappers::MPI::Vector packed(dofs.locally_owned_dofs(),
                                          dofs.get_communicator());
+    const bool weight_cap = surface_cap == SurfaceCap::cell_weight;
+    TrilinosWrappers::MPI::Vector share;
+    if (weight_cap)
+      share.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
     std::vector<types::global_dof_index> index(1);
     const auto value = [&](const auto &cell) {
       cell->get_dof_indices(index);
@@ -146,11 +152,22 @@ namespace dilatant
             phi_below < 0 || phi_above < 0 ?
               phi_K :
               physics::packed_solid_fraction(phi_K, phi_below, phi_above);
+          if (weight_cap)
+            share[index[0]] = phi_K <= 0     ? 1. :
+                              phi_above < 0 ? 0. :
+                                              partial_cell_surface_share(phi_above, phi_K);
         }
     packed.compress(VectorOperation::insert);
     if (packed_solid_fraction.size() == 0)
       packed_solid_fraction = transport.make_field(0.);
     packed_solid_fraction = packed;
+    if (weight_cap)
+      {
+        share.compress(VectorOperation::insert);
+        if (upper_surface_share.size() == 0)
+          upper_surface_share = transport.make_field(0.);
+        upper_surface_share = share;
+      }
   }
 
 
@@ -271,16 +288,18 @@ namespace dilatant
               // the p_ss of that cell (its value before the step's
               // sources), or with 'linear profile' the mean over the packed
               // part of a pressure falling linearly from it to the surface,
-              // or with 'cell weight' the share of it that makes the cell's
-              // mean solid pressure the weight above its centre (both
               // blended with the cell below's by the share of the top
-              // covered by grains), in the cell's surface share s (0 inside
+              // covered by grains, or with 'cell weight' the share of it
+              // that makes the cell's mean solid pressure the weight above
+              // its centre (known where nothing lies on the cell above), in
+              // the cell's surface share s (0 inside
               // a packing, 1 under clear fluid).
               if (packed_surface_cells && phi_e > phi_K)
                 {
                   std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
-                  // Heights along gravity of this cell and of the one below.
-                  double height = 0, height_below = 0;
+                  // Heights along gravity of this cell, the one below and
+                  // the one above; the surface share of the one above.
+                  double height = 0, height_below = 0, height_above = 0, share_above = 0;
                   const auto faces = faces_below_and_above(cell, surface_down);
                   for (const unsigned int k : {0u, 1u})
                     if (faces[k] >= 0)
@@ -290,11 +309,17 @@ namespace dilatant
                           n->get_dof_indices(neighbor_index);
                           pressures[k] = shear_pressure(neighbor_index[0]);
                           fractions[k] = std::max(double(phi[neighbor_index[0]]), 0.);
+                          const Point<dim> face = cell->face(faces[k])->center();
                           if (k == 0)
                             {
-                              const Point<dim> face = cell->face(faces[0])->center();
                               height       = 2 * std::abs((face - cell->center()) * surface_down);
                               height_below = 2 * std::abs((face - n->center()) * surface_down);
+                            }
+                          else
+                            {
+                              height_above = 2 * std::abs((face - n->center()) * surface_down);
+                              if (upper_surface_share.size() != 0)
+                                share_above = upper_surface_share[neighbor_index[0]];
                             }
                         }
                   if (pressures[0] >= 0 && fractions[1] >= 0)
@@ -306,8 +331,15 @@ namespace dilatant
                         cap = physics::linear_surface_shear_pressure_cap(
                           pressures[0], phi_K / phi_e, share, height, height_below);
                       else if (surface_cap == SurfaceCap::cell_weight)
-                        cap = physics::cell_weight_surface_shear_pressure_cap(
-                          pressures[0], phi_K, phi_e, fractions[0], share, height, height_below);
+                        cap = physics::cell_weight_surface_shear_pressure_cap(pressures[0],
+                                                                              phi_K,
+                                                                              phi_e,
+                                                                              fractions[0],
+                                                                              fractions[1],
+                                                                              share_above,
+                                                                              height,
+                                                                              height_below,
+                                                                              height_above);
                       next_ss[i] =
                         physics::surface_capped_shear_pressure(next_ss[i], cap, share);
                     }

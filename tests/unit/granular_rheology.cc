@@ -221,18 +221,26 @@ main()
             << linear_surface_shear_pressure_cap(2, 1, 0.5, 1, 1) << ", "
             << linear_surface_shear_pressure_cap(2, 1, 0.25, 1, 1) << ", "
             << linear_surface_shear_pressure_cap(2, 1, 1.5, 1, 1) << '\n';
-  // The cell-weight cap, below ((1 - s) + s r), r = (phi_e h / 2) / (phi_b
-  // h_b / 2 + phi h), 2 Pa below, phi_e = phi_b = 0.6: s = 1, h = h_b: phi =
-  // 0.3 (f = 0.5): r = 0.3 / 0.6 = 0.5: 1; phi = 0.6 (f = 1): r = 0.3 / 0.9:
-  // 0.666667; phi = 0: r = 1: 2; s = 0.5, phi = 0.3: 2 (0.5 + 0.25) = 1.5;
-  // h_b = 2 h, phi = 0.3: r = 0.3 / 0.9: 0.666667; phi = phi_b = 0: r = 1: 2.
-  std::cout << "cell-weight cap, 2 Pa below: phi 0.3, 0.6, 0; s 0.5; h_b = 2 h; empty: "
-            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 1, 1, 1) << ", "
-            << cell_weight_surface_shear_pressure_cap(2, 0.6, 0.6, 0.6, 1, 1, 1) << ", "
-            << cell_weight_surface_shear_pressure_cap(2, 0, 0.6, 0.6, 1, 1, 1) << ", "
-            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 0.5, 1, 1) << ", "
-            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 1, 1, 2) << ", "
-            << cell_weight_surface_shear_pressure_cap(2, 0, 0.6, 0, 1, 1, 1) << '\n';
+  // The cell-weight cap, below (s_a r + 1 - s_a), r = phi_e (phi h / 2 + A)
+  // / (phi (phi_b h_b / 2 + phi h + A)), A = phi_a h_a, 2 Pa below, phi_e =
+  // phi_b = 0.6, h = h_b = h_a = 1, s_a = 1 unless said: phi = 0.3 (f = 0.5),
+  // A = 0: r = 0.09 / 0.18 = 0.5: 1; phi = 0.6 (f = 1): r = 0.18 / 0.54:
+  // 0.666667; phi = 0: 2 (no packed part to read); phi = 0.3 under a trace
+  // phi_a = 0.03: r = 0.108 / 0.189 = 0.571429: 1.14286; the same with s_a
+  // = 0.5: 2 (0.285714 + 0.5) = 1.57143, s_a = 1.5 clamped to 1: 1.14286,
+  // s_a = -0.5 clamped to 0: 2; h_b = 2 h, phi = 0.3: r = 0.09 / 0.27:
+  // 0.666667; phi_b = 0, phi_a = 0.3: r = 0.27 / 0.18 clamped to 1: 2.
+  std::cout << "cell-weight cap, 2 Pa below: phi 0.3, 0.6, 0; trace above, s_a 1, "
+               "0.5, 1.5, -0.5; h_b = 2 h; r > 1: "
+            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 0, 1, 1, 1, 1) << ", "
+            << cell_weight_surface_shear_pressure_cap(2, 0.6, 0.6, 0.6, 0, 1, 1, 1, 1) << ", "
+            << cell_weight_surface_shear_pressure_cap(2, 0, 0.6, 0.6, 0, 1, 1, 1, 1) << "; "
+            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 0.03, 1, 1, 1, 1) << ", "
+            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 0.03, 0.5, 1, 1, 1) << ", "
+            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 0.03, 1.5, 1, 1, 1) << ", "
+            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 0.03, -0.5, 1, 1, 1) << "; "
+            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0.6, 0, 1, 1, 2, 1) << "; "
+            << cell_weight_surface_shear_pressure_cap(2, 0.3, 0.6, 0, 0.3, 1, 1, 1, 1) << '\n';
   // In a partly filled surface cell I_v reads the packing's pressure p_e =
   // p_s + e (e fixed): at I = I_0 from p_e = 10 Pa with p_s = 5 Pa, |S| = 1:
   // 0.595 - 0.085 * 5 / 10 = 0.5525 s; and against a central difference of

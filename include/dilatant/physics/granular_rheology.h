@@ -406,30 +406,37 @@ namespace dilatant
      * surface cell (solid fraction @p phi, packed reading @p packed_fraction
      * phi_e, height @p height) on the packing of the cell below (solid
      * fraction @p phi_below, height @p height_below, p_ss @p below at its
-     * centre). The discretisation holds phi constant in a cell, so it
-     * spreads the weight of a surface cell's grains over the whole cell,
-     * and its column is in balance, with no pore pressure, when every
-     * cell's mean solid pressure is the weight above its centre: half its
-     * own grains and all above. Under clear fluid the cap is that share of
-     * the weight above the centre below, taken by the packed part (the
-     * mean solid pressure is f p_ss, f = phi/phi_e):
-     *   r = (phi_e h / 2) / (phi_b h_b / 2 + phi h)   (1/(1 + 2 f) for
-     * phi_b = phi_e, h_b = h), and blended as the linear profile by the
-     * surface share @p share s: below ((1 - s) + s r).
+     * centre), under the cell above (@p phi_above, @p height_above). The
+     * discretisation holds phi constant in a cell, so it spreads the
+     * weight of a surface cell's grains over the whole cell, and a column
+     * is in balance, with no pore pressure, when every cell's mean solid
+     * pressure is the weight above its centre: half its own grains and all
+     * above, A. The mean solid pressure of a surface cell is f p_ss (f =
+     * phi/phi_e), so in steady shear its p_ss is r of the p_ss below,
+     *   r = phi_e (phi h / 2 + A) / (phi (phi_b h_b / 2 + phi h + A))
+     * (1/(1 + 2 f) for phi_b = phi_e, h_b = h, A = 0). A = phi_a h_a is all
+     * of it only if nothing lies on the cell above, i.e. in the surface
+     * share @p share_above s_a of that cell (1 if it is empty); in the rest
+     * only the cell below bounds it: below (s_a r + 1 - s_a), r at most 1.
      */
     inline double
     cell_weight_surface_shear_pressure_cap(const double below,
                                            const double phi,
                                            const double packed_fraction,
                                            const double phi_below,
-                                           const double share,
+                                           const double phi_above,
+                                           const double share_above,
                                            const double height,
-                                           const double height_below)
+                                           const double height_below,
+                                           const double height_above)
     {
-      const double s     = std::clamp(share, 0., 1.);
-      const double above = phi_below * height_below / 2 + phi * height;
-      const double r     = above > 0 ? packed_fraction * height / 2 / above : 1.;
-      return below * ((1 - s) + s * std::min(r, 1.));
+      if (phi <= 0)
+        return below;
+      const double s_a   = std::clamp(share_above, 0., 1.);
+      const double above = phi_above * height_above;
+      const double r     = packed_fraction * (phi * height / 2 + above) /
+                       (phi * (phi_below * height_below / 2 + phi * height + above));
+      return below * (s_a * std::min(r, 1.) + 1 - s_a);
     }
 
     /** Equilibrium solid fraction phi_inf = phi_c / (1 + sqrt(I_v)). */

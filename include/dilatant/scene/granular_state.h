@@ -126,6 +126,13 @@ namespace dilatant
     dealii::TrilinosWrappers::MPI::Vector p_ss;
     /** phi_e per cell (ghosted; empty unless 'packed part' with p_ss). */
     dealii::TrilinosWrappers::MPI::Vector packed_solid_fraction;
+    /**
+     * Per cell (ghosted; only with 'Surface cell pressure cap = cell
+     * weight'): its surface share s = clamp(1 - phi_above/phi, 0, 1), 1 if
+     * the cell is empty, 0 if it has no face neighbour above (what lies on
+     * it is not known). The cap of the cell below reads it.
+     */
+    dealii::TrilinosWrappers::MPI::Vector upper_surface_share;
 
   private:
     double uniform_plastic_fraction = 0;
