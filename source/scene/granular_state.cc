@@ -292,8 +292,8 @@ namespace dilatant
               // covered by grains, or with 'cell weight' the share of it
               // that makes the cell's mean solid pressure the weight above
               // its centre (known where nothing lies on the cell above), in
-              // the cell's surface share s (0 inside
-              // a packing, 1 under clear fluid).
+              // the cell's surface share s (0 inside a packing, 1 under
+              // clear fluid).
               if (packed_surface_cells && phi_e > phi_K)
                 {
                   std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
