@@ -43,7 +43,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import PACKED_SURFACE, run_cached, write_variant
+from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached, write_variant
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -120,10 +120,8 @@ plastic = {phi_0: plastic_fraction_for(phi_0) for phi_0 in packings}
 def run(phi_0):
     run_cached(exe, scene, os.path.join(work, "%g" % plastic[phi_0]), {
         "Initial state/Initial plastic solid fraction": "%g" % plastic[phi_0],
-        "Two-phase flow/Maximum nonlinear iterations": 25,
         "Time stepping/End time": "%g" % end_time,
-        "Time stepping/Time step": 0.05,
-        "Time stepping/Maximum step cuts": 8,
+        **AVALANCHE_STEPPING,
         "Field output/Time between field output": "%g" % end_time,
         **surface_entries}, end_time)
 

@@ -71,3 +71,12 @@ def output_at(run_directory, time):
         r'<DataSet timestep="([^"]+)"[^>]* file="([^"]+)\.pvtu"', pvd)]
     t, name = min(outputs, key=lambda o: abs(o[0] - time))
     return "%s/%s.0.vtu" % (run_directory, name), t
+
+
+def weight_above_centres(phi, height, weight_per_phi):
+    """Per row of cells of solid fraction phi and height height, bottom up:
+    the buoyant weight (Pa) above the row's centre of the grains spread over
+    their cells, half the row's own and all above; weight_per_phi =
+    (rho_s - rho_f) g cos(theta)."""
+    weight = weight_per_phi * height * np.asarray(phi)
+    return weight / 2 + np.concatenate((np.cumsum(weight[::-1])[::-1][1:], [0.]))

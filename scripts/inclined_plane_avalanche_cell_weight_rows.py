@@ -22,8 +22,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from field_file import cell_rows, output_at
-from scene_variant import PACKED_SURFACE, run_cached
+from field_file import cell_rows, output_at, weight_above_centres
+from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -40,10 +40,8 @@ def run(phi_pl):
     run_cached(exe, scene, os.path.join(work, "%g" % phi_pl), {
         "Geometry/Y repetitions": 20,
         "Initial state/Initial plastic solid fraction": "%g" % phi_pl,
-        "Two-phase flow/Maximum nonlinear iterations": 25,
         "Time stepping/End time": "%g" % end_time,
-        "Time stepping/Time step": 0.05,
-        "Time stepping/Maximum step cuts": 8,
+        **AVALANCHE_STEPPING,
         "Field output/Time between field output": "%g" % end_time,
         **PACKED_SURFACE,
         "Two-phase flow/Surface cell pressure cap": "cell weight"}, end_time)
@@ -77,8 +75,7 @@ for phi_pl in plastic_fractions:
         "solid_fraction", "contact_pressure", "shear_induced_pressure",
         "pore_pressure", "solid_velocity:1"]).T
     h = y[1] - y[0]
-    weight = weight_per_phi * h * phi
-    above = np.array([weight[i] / 2 + weight[i + 1:].sum() for i in range(len(y))])
+    above = weight_above_centres(phi, h, weight_per_phi)
     surface = np.nonzero(phi > 0.1)[0][-1]
     # phi_e of the surface cell: phi + s (phi_below - phi), s = 1 - phi_above/phi.
     s_share = min(max(1 - phi[surface + 1] / phi[surface], 0), 1)

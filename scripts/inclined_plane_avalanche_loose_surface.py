@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import PACKED_SURFACE, run_cached
+from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -40,10 +40,8 @@ scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm"
 
 common = {
     "Initial state/Initial plastic solid fraction": 0.519,
-    "Two-phase flow/Maximum nonlinear iterations": 25,
     "Time stepping/End time": "%g" % end_time,
-    "Time stepping/Time step": 0.05,
-    "Time stepping/Maximum step cuts": 8,
+    **AVALANCHE_STEPPING,
     "Field output/Time between field output": "%g" % min(100, end_time),
 }
 packed = dict(PACKED_SURFACE)

@@ -28,8 +28,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from field_file import cell_rows, output_at
-from scene_variant import PACKED_SURFACE, run_cached
+from field_file import cell_rows, output_at, weight_above_centres
+from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -42,10 +42,8 @@ weight_per_phi = (2500.0 - 1041.0) * 9.81 * math.cos(math.radians(25))  # Pa/m
 
 common = {
     "Initial state/Initial plastic solid fraction": 0.537,
-    "Two-phase flow/Maximum nonlinear iterations": 25,
     "Time stepping/End time": "%g" % end_time,
-    "Time stepping/Time step": 0.05,
-    "Time stepping/Maximum step cuts": 8,
+    **AVALANCHE_STEPPING,
     "Field output/Time between field output": 100,
     **PACKED_SURFACE}
 variants = {
@@ -94,8 +92,7 @@ for name in variants:
         "solid_fraction", "contact_pressure", "shear_induced_pressure",
         "pore_pressure", "solid_velocity:1"]).T
     h = y[1] - y[0]
-    weight = weight_per_phi * h * phi
-    above = np.array([weight[i] / 2 + weight[i + 1:].sum() for i in range(len(y))])
+    above = weight_above_centres(phi, h, weight_per_phi)
     surface = np.nonzero(phi > 0.1)[0][-1]      # the top cell of the packing
     top = surface + 1                           # the trace above it, if any
     layer = np.arange(0, surface)               # full rows in the network

@@ -37,7 +37,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import PACKED_SURFACE, run_cached
+from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -83,14 +83,10 @@ def steady_profile(solid_volume):
 
 
 def run(phi_pl):
-    # Steps of up to 0.05 s; a failed Newton solve is cut (up to 8 halvings)
-    # and the step grows back by 1.2 per step.
     run_cached(exe, scene, os.path.join(work, "%g" % phi_pl), {
         "Initial state/Initial plastic solid fraction": "%g" % phi_pl,
-        "Two-phase flow/Maximum nonlinear iterations": 25,
         "Time stepping/End time": "%g" % end_time,
-        "Time stepping/Time step": 0.05,
-        "Time stepping/Maximum step cuts": 8,
+        **AVALANCHE_STEPPING,
         "Field output/Time between field output": "%g" % end_time,
         **surface_entries}, end_time)
 

@@ -13,6 +13,15 @@ PACKED_SURFACE = {
     "Two-phase flow/Surface transport": "sharp surface"}
 
 
+# The stepping of the long avalanche runs: steps of up to 0.05 s; a failed
+# Newton solve (25 iterations) is cut, up to 8 halvings, and the step grows
+# back by 1.2 per step.
+AVALANCHE_STEPPING = {
+    "Two-phase flow/Maximum nonlinear iterations": 25,
+    "Time stepping/Time step": 0.05,
+    "Time stepping/Maximum step cuts": 8}
+
+
 def write_variant(path, scene, output_directory, entries):
     """Write to path: 'include scene', the output directory, and entries
     {"Subsection/Entry": value} (subsections may nest, "A/B/Entry")."""
