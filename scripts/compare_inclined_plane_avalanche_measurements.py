@@ -30,10 +30,8 @@ scripts/plot_inclined_plane_avalanche.py --packed-surface does; the figure,
 the series and the runs then carry '_packed_surface' in their names.
 """
 import concurrent.futures
-import glob
 import os
 import re
-import subprocess
 import sys
 
 import matplotlib
@@ -43,7 +41,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached, write_variant
+from pailha_measurements import read_measurements
+from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, plastic_fraction_for, run_cached
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -61,60 +60,13 @@ work = args[3] if len(args) > 3 else os.path.join(
 surface_entries = dict(PACKED_SURFACE) if packed_surface else {}
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 
-
-def read_series(path):
-    data = np.loadtxt(path, skiprows=1)
-    order = np.argsort(data[:, 0])
-    return data[order, 0], data[order, 1]
-
-
-packings = {}
-for v_file in sorted(glob.glob(os.path.join(measurements, "v_t_exp_*.txt"))):
-    tag = re.search(r"v_t_exp_(\d+)\.txt$", v_file).group(1)
-    p_file = os.path.join(measurements, "p_t_exp_%s.txt" % tag)
-    if not os.path.exists(p_file):
-        sys.exit("%s: no pressure series next to %s" % (p_file, v_file))
-    packings[float("0." + tag)] = (read_series(v_file), read_series(p_file))
-if not packings:
-    sys.exit("%s: no files v_t_exp_*.txt" % measurements)
+packings = read_measurements(measurements)
 end_time = float(args[4]) if len(args) > 4 else max(
     max(v[0][-1], p[0][-1]) for v, p in packings.values())
 end_time = float("%.3g" % np.ceil(end_time))
 os.makedirs(work, exist_ok=True)
-
-
-def mean_solid_fraction(phi_pl):
-    """phi_o of the lithostatic layer settled at phi_pl, from the log of
-    one short step (written before the step, whatever the step does)."""
-    os.makedirs(os.path.join(work, "phi_o"), exist_ok=True)
-    out = os.path.join(work, "phi_o", "%.6f" % phi_pl)
-    write_variant(out + ".prm", scene, out, {
-        "Initial state/Initial plastic solid fraction": "%.6f" % phi_pl,
-        "Time stepping/End time": 0.01,
-        "Time stepping/Time step": 0.01})
-    run = subprocess.run([exe, out + ".prm"], capture_output=True, text=True)
-    found = re.search(r"phi_o = ([0-9.eE+-]+)", run.stdout)
-    if found is None:
-        sys.exit("%s.prm: no phi_o in the log (exit code %d):\n%s"
-                 % (out, run.returncode, run.stdout + run.stderr))
-    return float(found.group(1))
-
-
-def plastic_fraction_for(phi_0):
-    """Secant iteration phi_pl,0 -> phi_o (smooth, slope about 1/2)."""
-    a, b = phi_0 - 0.04, phi_0 - 0.02
-    fa, fb = mean_solid_fraction(a) - phi_0, mean_solid_fraction(b) - phi_0
-    for _ in range(8):
-        if abs(fb) < 1e-6:
-            break
-        a, b, fa = b, b - fb * (b - a) / (fb - fa), fb
-        fb = mean_solid_fraction(b) - phi_0
-    if abs(fb) >= 1e-5:
-        sys.exit("no phi_pl,0 found for phi_0 = %g" % phi_0)
-    return round(b, 5)
-
-
-plastic = {phi_0: plastic_fraction_for(phi_0) for phi_0 in packings}
+plastic = {phi_0: plastic_fraction_for(exe, scene, os.path.join(work, "phi_o"), phi_0)
+           for phi_0 in packings}
 
 
 def run(phi_0):
