@@ -166,7 +166,7 @@ common = {
     **AVALANCHE_STEPPING,
     "Field output/Time between field output": 620}
 variants = {
-    "cell means": {},
+    "cell means": {"Two-phase flow/Surface cell closures": "cell mean"},
     "packed surface, cell-weight cap": {
         **PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell weight"}}
 os.makedirs(work, exist_ok=True)

@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Late times of the avalanche with the packed surface and the cell-weight
+cap (Surface cell closures = packed part, Surface transport = sharp
+surface, Surface cell pressure cap = cell weight): the three dense
+packings (phi_pl,0 = 0.556, 0.566, 0.575) on 40 rows to 2400 s, and the
+near-critical one (0.537) on 80 rows to 1000 s. Prints, at chosen times,
+u_s(4.7 mm) against the analytic surface velocity of the layer, the basal
+excess pore pressure and the largest contact pressure in the layer.
+
+  scripts/inclined_plane_avalanche_cell_weight_late.py [build/dilatant] [work directory]
+
+The runs take 1 to 2 hours each (two at a time); they are kept in the work
+directory (default build/inclined_plane_avalanche_cell_weight_late_runs)
+and reused once they have reached their end time.
+"""
+import concurrent.futures
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
+from statistics_file import read_statistics
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+args = sys.argv[1:]
+exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
+work = args[1] if len(args) > 1 else os.path.join(
+    root, "build", "inclined_plane_avalanche_cell_weight_late_runs")
+scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
+surface = {**PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell weight"}
+
+# name: (phi_pl,0, rows, end time (s), time between field output (s))
+cases = {"0.556": (0.556, 40, 2400, 400),
+         "0.566": (0.566, 40, 2400, 400),
+         "0.575": (0.575, 40, 2400, 400),
+         "0.537, 80 rows": (0.537, 80, 1000, 200)}
+times = [400, 600, 800, 1000, 1200, 1600, 2000, 2400]
+
+# The analytic steady state (doc/verification/inclined_plane_avalanche.md):
+# mu(I_v) = tan 25 deg, phi_inf = phi_c/(1 + sqrt(I_v)), layer height from
+# the solid volume, u_surface = I_v (rho_s - rho_f) g cos(theta) phi h^2 /
+# (2 rho_f nu_f); compared with u_s(4.7 mm) as on that page (at 4.7 mm the
+# half-parabola is 0.4 % below u_surface).
+mu_s, dmu, I_0, phi_c = 0.425, 0.34, 0.004, 0.585
+rho_s, rho_f, nu_f, g, theta = 2500.0, 1041.0, 9.22e-5, 9.81, math.radians(25)
+tan_theta = math.tan(theta)
+I_v = I_0 * (tan_theta - mu_s) / (mu_s + dmu - tan_theta)
+phi_inf = phi_c / (1 + math.sqrt(I_v))
+
+
+def analytic_surface_velocity(solid_volume, width):
+    h = solid_volume / (phi_inf * width)
+    return (I_v * (rho_s - rho_f) * g * math.cos(theta) * phi_inf * h ** 2
+            / (2 * rho_f * nu_f))
+
+
+def directory(name):
+    return os.path.join(work, name.replace(", ", "_").replace(" ", "_"))
+
+
+def run(name):
+    phi_pl, rows, end_time, output = cases[name]
+    run_cached(exe, scene, directory(name), {
+        "Initial state/Initial plastic solid fraction": phi_pl,
+        "Geometry/Y repetitions": rows,
+        "Time stepping/End time": end_time,
+        **AVALANCHE_STEPPING,
+        "Field output/Time between field output": output,
+        **surface}, end_time)
+
+
+os.makedirs(work, exist_ok=True)
+with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+    list(pool.map(run, cases))
+
+print("u_s(4.7 mm) (m/s) and its deviation from the analytic u_surface; "
+      "basal excess pore pressure (Pa); largest contact pressure (Pa):\n")
+print("| run | analytic u_surface (m/s) | " +
+      " | ".join("t = %g s" % t for t in times) + " |")
+print("|---|---|" + "---|" * len(times))
+for name in cases:
+    s = read_statistics(os.path.join(directory(name), "statistics"))
+    t = s["Time (s)"]
+    u = s["Solid velocity x at (0.000175, 0.0047) (m/s)"]
+    p = s["Pore pressure at (0.000175, 0) (Pa)"]
+    p_c = s["Max contact pressure (Pa)"]
+    steady = analytic_surface_velocity(s["Solid volume per unit width (m^2)"][0], 0.00035)
+    cells = []
+    for at in times:
+        if at > t[-1] * (1 + 1e-12):
+            cells.append("–")
+            continue
+        i = np.argmin(abs(t - at))
+        cells.append("%.4e (%+.1f %%), %+.3f, %.3f" % (
+            u[i], 100 * (u[i] / steady - 1), p[i], p_c[i]))
+    print("| %s | %.4e | %s |" % (name, steady, " | ".join(cells)))
