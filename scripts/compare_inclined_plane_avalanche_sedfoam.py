@@ -138,15 +138,15 @@ def read_series(path):
 
 
 if measurements:
-    tv, v = read_series(os.path.join(measurements, "v_t_exp_592.txt"))
-    tp, p = read_series(os.path.join(measurements, "p_t_exp_592.txt"))
+    measured_u = read_series(os.path.join(measurements, "v_t_exp_592.txt"))
+    measured_p = read_series(os.path.join(measurements, "p_t_exp_592.txt"))
     print("Check of the reading on the measured curve of phi_0 = 0.592 "
           "(read off the figure / from the data file):\n")
     print("| t (s) | u (mm/s), read / file | basal p (Pa), read / file |")
     print("|---|---|---|")
     for t, ru, rp in zip(times, measured_read_u, measured_read_p):
         cells = []
-        for read, (ts, vs), fmt in ((ru, (tv, v), "%.3f"), (rp, (tp, p), "%.2f")):
+        for read, (ts, vs), fmt in ((ru, measured_u, "%.3f"), (rp, measured_p, "%.2f")):
             inside = ts[0] <= t <= ts[-1] and not np.isnan(read)
             cells.append((fmt % read + " / " + fmt % np.interp(t, ts, vs)) if inside else "–")
         if cells != ["–", "–"]:
@@ -211,8 +211,8 @@ for name, (t, u, p) in computed.items():
 ax_u.plot(times, sedfoam_u, "+", ms=9, mew=1.5, color="C3", label="SedFoam (read off its figure)")
 ax_p.plot(times, sedfoam_p, "+", ms=9, mew=1.5, color="C3", label="SedFoam (read off its figure)")
 if measurements:
-    ax_u.plot(tv, v, "o", ms=3, color="0.5", label=r"measured, $\phi_0$ = 0.592")
-    ax_p.plot(tp, p, "o", ms=3, color="0.5", label=r"measured, $\phi_0$ = 0.592")
+    ax_u.plot(*measured_u, "o", ms=3, color="0.5", label=r"measured, $\phi_0$ = 0.592")
+    ax_p.plot(*measured_p, "o", ms=3, color="0.5", label=r"measured, $\phi_0$ = 0.592")
 ax_u.set_xlabel("time after the tilt (s)")
 ax_u.set_ylabel("surface velocity (mm/s)")
 ax_p.set_xlabel("time after the tilt (s)")

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Late times of the avalanche with the packed surface and the cell-weight
 cap (Surface cell closures = packed part, Surface transport = sharp
-surface, Surface cell pressure cap = cell weight): the three dense
-packings (phi_pl,0 = 0.556, 0.566, 0.575) on 40 rows to 2400 s, and the
+surface, Surface cell pressure cap = cell weight): the two densest
+packings (phi_pl,0 = 0.566, 0.575) on 40 rows to 2400 s, and the
 near-critical one (0.537) on 80 rows to 1000 s. Prints, at chosen times,
 u_s(4.7 mm) against the analytic surface velocity of the layer, the basal
 excess pore pressure and the largest contact pressure in the layer.
@@ -33,8 +33,7 @@ scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm"
 surface = {**PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell weight"}
 
 # name: (phi_pl,0, rows, end time (s), time between field output (s))
-cases = {"0.556": (0.556, 40, 2400, 400),
-         "0.566": (0.566, 40, 2400, 400),
+cases = {"0.566": (0.566, 40, 2400, 400),
          "0.575": (0.575, 40, 2400, 400),
          "0.537, 80 rows": (0.537, 80, 1000, 200)}
 times = [400, 600, 800, 1000, 1200, 1600, 2000, 2400]

@@ -5,7 +5,13 @@
 at steps of up to 0.01 s, and on 40 rows at steps of up to 0.05 and 0.0025
 s, and prints the surface velocity (probe at y = 4.7 mm) and the basal
 excess pore pressure at the end.
-  scripts/inclined_plane_avalanche_convergence.py [build/dilatant] [end time (s)]
+  scripts/inclined_plane_avalanche_convergence.py [--packed-surface [--cell-weight-cap]]
+      [--mesh-only] [build/dilatant] [end time (s)] [largest step of the mesh series (s)]
+
+With --packed-surface the surface cells are read as packed with the sharp
+surface, and with --cell-weight-cap also capped by the cell weight, as in
+scripts/plot_inclined_plane_avalanche.py. With --mesh-only the two runs
+at other steps are left out.
 """
 import os
 import subprocess
@@ -13,19 +19,31 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import write_variant
+from scene_variant import PACKED_SURFACE, write_variant
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
-end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 5
+flags = [a for a in sys.argv[1:] if a.startswith("--")]
+args = [a for a in sys.argv[1:] if not a.startswith("--")]
+if set(flags) - {"--packed-surface", "--cell-weight-cap", "--mesh-only"} or (
+        "--cell-weight-cap" in flags and "--packed-surface" not in flags):
+    sys.exit(__doc__)
+surface = dict(PACKED_SURFACE) if "--packed-surface" in flags else {}
+if "--cell-weight-cap" in flags:
+    surface["Two-phase flow/Surface cell pressure cap"] = "cell weight"
+exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
+end_time = float(args[1]) if len(args) > 1 else 5
+mesh_step = float(args[2]) if len(args) > 2 else 0.01
+variants = [(20, mesh_step), (40, mesh_step), (80, mesh_step)]
+if "--mesh-only" not in flags:
+    variants += [(40, 0.05), (40, 0.0025)]
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 
 print("| rows | largest step (s) | u_s(4.7 mm) at %g s (m/s) | basal p at %g s (Pa) | "
       "steps | step cuts |" % (end_time, end_time))
 print("|---|---|---|---|---|---|")
 with tempfile.TemporaryDirectory() as work:
-    for rows, step in ((20, 0.01), (40, 0.01), (80, 0.01), (40, 0.05), (40, 0.0025)):
+    for rows, step in variants:
         name = "%d_%g" % (rows, step)
         out = os.path.join(work, name)
         prm = os.path.join(work, name + ".prm")
@@ -42,7 +60,8 @@ with tempfile.TemporaryDirectory() as work:
             "Time stepping/End time": "%g" % end_time,
             "Time stepping/Time step": "%g" % step,
             "Time stepping/Maximum step cuts": 8,
-            "Field output/Time between field output": "%g" % end_time})
+            "Field output/Time between field output": "%g" % end_time,
+            **surface})
         log = subprocess.run([exe, prm], check=True, capture_output=True, text=True).stdout
         s = read_statistics(os.path.join(out, "statistics"))
         u = [v for k, v in s.items() if k.startswith("Solid velocity x at")][0]
