@@ -36,7 +36,7 @@ surface = {**PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell w
 cases = {"0.566": (0.566, 40, 2400, 400),
          "0.575": (0.575, 40, 2400, 400),
          "0.537, 80 rows": (0.537, 80, 1000, 200)}
-times = [400, 600, 800, 1000, 1200, 1600, 2000, 2400]
+times = [400, 600, 800, 1000, 1200, 1400, 1600, 2000, 2400]
 
 # The analytic steady state (doc/verification/inclined_plane_avalanche.md):
 # mu(I_v) = tan 25 deg, phi_inf = phi_c/(1 + sqrt(I_v)), layer height from
