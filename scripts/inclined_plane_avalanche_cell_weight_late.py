@@ -14,13 +14,13 @@ directory (default build/inclined_plane_avalanche_cell_weight_late_runs)
 and reused once they have reached their end time.
 """
 import concurrent.futures
-import math
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from avalanche_steady_state import steady_layer
 from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
@@ -38,22 +38,8 @@ cases = {"0.566": (0.566, 40, 2400, 400),
          "0.537, 80 rows": (0.537, 80, 1000, 200)}
 times = [400, 600, 800, 1000, 1200, 1400, 1600, 2000, 2400]
 
-# The analytic steady state (doc/verification/inclined_plane_avalanche.md):
-# mu(I_v) = tan 25 deg, phi_inf = phi_c/(1 + sqrt(I_v)), layer height from
-# the solid volume, u_surface = I_v (rho_s - rho_f) g cos(theta) phi h^2 /
-# (2 rho_f nu_f); compared with u_s(4.7 mm) as on that page (at 4.7 mm the
+# Compared with u_s(4.7 mm) as on the verification page (at 4.7 mm the
 # half-parabola is 0.4 % below u_surface).
-mu_s, dmu, I_0, phi_c = 0.425, 0.34, 0.004, 0.585
-rho_s, rho_f, nu_f, g, theta = 2500.0, 1041.0, 9.22e-5, 9.81, math.radians(25)
-tan_theta = math.tan(theta)
-I_v = I_0 * (tan_theta - mu_s) / (mu_s + dmu - tan_theta)
-phi_inf = phi_c / (1 + math.sqrt(I_v))
-
-
-def analytic_surface_velocity(solid_volume, width):
-    h = solid_volume / (phi_inf * width)
-    return (I_v * (rho_s - rho_f) * g * math.cos(theta) * phi_inf * h ** 2
-            / (2 * rho_f * nu_f))
 
 
 def directory(name):
@@ -86,7 +72,7 @@ for name in cases:
     u = s["Solid velocity x at (0.000175, 0.0047) (m/s)"]
     p = s["Pore pressure at (0.000175, 0) (Pa)"]
     p_c = s["Max contact pressure (Pa)"]
-    steady = analytic_surface_velocity(s["Solid volume per unit width (m^2)"][0], 0.00035)
+    _, steady = steady_layer(s["Solid volume per unit width (m^2)"][0], 0.00035)
     cells = []
     for at in times:
         if at > t[-1] * (1 + 1e-12):

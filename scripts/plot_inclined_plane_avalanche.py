@@ -26,7 +26,6 @@ the cell ('Surface cell pressure cap = cell weight'), and the names carry
 '_packed_surface_cell_weight_cap'.
 """
 import concurrent.futures
-import math
 import os
 import sys
 
@@ -37,6 +36,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from avalanche_steady_state import PHI_INF, VISCOUS_NUMBER, steady_layer
 from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics, series_times, write_series
 
@@ -61,25 +61,7 @@ if cap:
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 plastic_fractions = (0.519, 0.537, 0.556, 0.566, 0.575)
 
-# The scene's values, for the steady profile: mu(I_v) = tan(theta) gives
-# I_v; phi = phi_inf(I_v) = phi_c / (1 + sqrt(I_v)) and the pore pressure
-# relaxed to 0; u(y) = u_surface (1 - (1 - y/h)^2) with
-# u_surface = I_v (rho_s - rho_f) g cos(theta) phi h^2 / (2 rho_f nu_f),
-# h from the solid volume of the run (int phi dy = phi h).
-mu_s, dmu, I0, phi_c = 0.425, 0.34, 0.004, 0.585
-theta = math.radians(25)
-rho_s, rho_f, nu_f, g = 2500.0, 1041.0, 9.22e-5, 9.81
-tank_length = 0.00035
-tan = math.tan(theta)
-I_steady = I0 * (tan - mu_s) / (mu_s + dmu - tan)
-phi_steady = phi_c / (1 + math.sqrt(I_steady))
-
-
-def steady_profile(solid_volume):
-    h = solid_volume / tank_length / phi_steady
-    u = I_steady * (rho_s - rho_f) * g * math.cos(theta) * phi_steady * h * h / (
-        2 * rho_f * nu_f)
-    return h, u
+tank_length = 0.00035  # the scene's width (m)
 
 
 def run(phi_pl):
@@ -98,7 +80,7 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
 fig, (ax_u, ax_p, ax_y) = plt.subplots(1, 3, figsize=(15, 4.5))
 times_out = series_times(end_time)
 series_header, series_columns = ["time (s)"], [times_out]
-print("I_v = %.4g, phi_inf = %.4f in steady flow" % (I_steady, phi_steady))
+print("I_v = %.4g, phi_inf = %.4f in steady flow" % (VISCOUS_NUMBER, PHI_INF))
 print("| phi_pl,0 | phi_o | u_s(4.7 mm) at 1 s (m/s) | smallest basal p (Pa) | "
       "u_s(4.7 mm) at t_end (m/s) | basal p at t_end (Pa) | mean phi at t_end | "
       "steady u_surface (m/s) | steps | step cuts | top rows at t_end (phi) |")
@@ -117,7 +99,7 @@ for phi_pl in plastic_fractions:
     y, phi_rows, u_rows = rows[:, 0], rows[:, 1], rows[:, 5]
     layer = phi_rows > 0.3
     solid_volume = np.sum(phi_rows * np.gradient(y)) * tank_length
-    h, u_steady = steady_profile(solid_volume)
+    h, u_steady = steady_layer(solid_volume, tank_length)
     label = r"$\phi_o$ = %s" % phi_o
     line, = ax_u.plot(t, 1e3 * u, label=label)
     ax_p.plot(t, p, color=line.get_color(), label=label)

@@ -5,7 +5,6 @@ and 160 rows of cells, plots the solid velocity per row against the
 analytic mu(I_v) profile and prints the surface velocity per mesh.
   scripts/plot_inclined_plane_steady.py [build/dilatant] [png]
 """
-import math
 import os
 import subprocess
 import sys
@@ -17,20 +16,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from avalanche_steady_state import VISCOUS_NUMBER, surface_velocity
+
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
 png = sys.argv[2] if len(sys.argv) > 2 else os.path.join(
     root, "doc", "verification", "inclined_plane_steady.png")
 scene = os.path.join(root, "prm", "verification", "inclined_plane_steady.prm")
 
-# The scene's values.
-mu_s, dmu, I0 = 0.425, 0.34, 0.004
-theta = math.radians(25)
-rho_s, rho_f, nu_f, g, phi, h = 2500.0, 1041.0, 9.22e-5, 9.81, 0.585, 4.9e-3
-tan = math.tan(theta)
-I = I0 * (tan - mu_s) / (mu_s + dmu - tan)
-u_surface = I * (rho_s - rho_f) * g * math.cos(theta) * phi * h * h / (2 * rho_f * nu_f)
-print("I_v = %.6g, analytic u_surface = %.6g m/s" % (I, u_surface))
+# The scene's layer: phi = 0.585 over 4.9 mm.
+phi, h = 0.585, 4.9e-3
+u_surface = surface_velocity(phi, h)
+print("I_v = %.6g, analytic u_surface = %.6g m/s" % (VISCOUS_NUMBER, u_surface))
 
 tank_height = 0.007
 runs = []
@@ -66,7 +64,7 @@ for (rows, data, error), marker in zip(runs, "s^ox"):
 ax.axhline(1e3 * h, color="gray", lw=0.5)
 ax.set_xlabel(r"solid velocity $u_s$ (mm/s)")
 ax.set_ylabel("height above the bed (mm)")
-ax.set_title(r"Steady flow down 25$^\circ$, $I_v$ = %.3g" % I, fontsize=10)
+ax.set_title(r"Steady flow down 25$^\circ$, $I_v$ = %.3g" % VISCOUS_NUMBER, fontsize=10)
 ax.legend(fontsize=8)
 fig.tight_layout()
 fig.savefig(png, dpi=120)
