@@ -43,6 +43,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pailha_measurements import read_series
 from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
@@ -129,12 +130,6 @@ for t in times:
     sedfoam_p.append(p[0] * pressure_scale)
     measured_read_u.append(u[-1] * velocity_scale if len(u) > 1 else np.nan)
     measured_read_p.append(p[-1] * pressure_scale if len(p) > 1 else np.nan)
-
-
-def read_series(path):
-    data = np.loadtxt(path, skiprows=1)
-    order = np.argsort(data[:, 0])
-    return data[order, 0], data[order, 1]
 
 
 if measurements:
