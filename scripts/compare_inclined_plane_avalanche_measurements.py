@@ -20,14 +20,13 @@ and plots model lines over the measured points; prints a table of both at
 chosen times, and writes the computed series as a table (tab-separated,
 next to the PNG, same name with _series.tsv). Runs are kept in the work directory and reused.
 
-  scripts/compare_inclined_plane_avalanche_measurements.py [--packed-surface]
+  scripts/compare_inclined_plane_avalanche_measurements.py [surface flags]
       MEASUREMENTS [build/dilatant] [png] [work directory] [end time (s)]
 
-With --packed-surface the runs read the surface cells as packed
-('Two-phase flow/Surface cell closures = packed part') and move phi with
-the sharp surface ('Surface transport = sharp surface'), as
-scripts/plot_inclined_plane_avalanche.py --packed-surface does; the figure,
-the series and the runs then carry '_packed_surface' in their names.
+The surface flags are those of scripts/plot_inclined_plane_avalanche.py
+(--help lists them); without one the runs read the surface as the scene
+does. The figure, the series and the runs carry the flags' suffix in their
+names.
 """
 import concurrent.futures
 import os
@@ -42,13 +41,11 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pailha_measurements import read_measurements
-from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, plastic_fraction_for, run_cached
+from scene_variant import AVALANCHE_STEPPING, plastic_fraction_for, describe_surface, run_cached, surface_variant
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-packed_surface = "--packed-surface" in sys.argv[1:]
-args = [a for a in sys.argv[1:] if a != "--packed-surface"]
-suffix = "_packed_surface" if packed_surface else ""
+surface_entries, suffix, surface_label, args = surface_variant(sys.argv[1:], __doc__)
 if len(args) < 1:
     sys.exit(__doc__)
 measurements = args[0]
@@ -57,7 +54,6 @@ png = args[2] if len(args) > 2 else os.path.join(
     root, "doc", "validation", "inclined_plane_avalanche_measurements%s.png" % suffix)
 work = args[3] if len(args) > 3 else os.path.join(
     root, "build", "inclined_plane_avalanche_measured%s_runs" % suffix)
-surface_entries = dict(PACKED_SURFACE) if packed_surface else {}
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 
 packings = read_measurements(measurements)
@@ -152,13 +148,12 @@ ax_p.set_ylabel("basal excess pore pressure (Pa)")
 ax_p.set_xlim(0, end_time)
 fig.suptitle("Avalanche down 25$^\\circ$: measured (points, Pailha et al. 2008) and "
              "computed (lines; u_s at y = 4.7 mm, p at the bed)"
-             + ("\nsurface cells packed, sharp surface" if packed_surface else ""))
+             + "\n" + surface_label)
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
 write_series(os.path.splitext(png)[0] + "_series.tsv",
              "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm) at the initial packings of Pailha et al. (2008): solid velocity along the slope at y "
              "= 4.7 mm and basal excess pore pressure at (0.175 mm, 0), computed, written by scripts/compare_inclined_plane_avalanche_measurements.py"
-             + (" --packed-surface (Surface cell closures = packed part, Surface transport = sharp surface)"
-                if packed_surface else ""),
+             + "; surface: " + describe_surface(surface_entries, surface_label),
              series_header, series_columns)

@@ -13,12 +13,14 @@ scene to 150 s (the end of the measured loose series) with the steps of the
 long avalanche runs, prints a table against the measured values and writes
 a PNG.
 
-  scripts/inclined_plane_avalanche_contact_modulus.py MEASUREMENTS
-      [build/dilatant] [png] [work directory]
+  scripts/inclined_plane_avalanche_contact_modulus.py [surface flags]
+      MEASUREMENTS [build/dilatant] [png] [work directory]
 
 MEASUREMENTS: the directory of the measured series (see
-scripts/pailha_measurements.py). Runs are kept in the work directory and
-reused.
+scripts/pailha_measurements.py). The surface flags of
+scripts/plot_inclined_plane_avalanche.py (--help lists them) choose the
+reading of the surface; without one the scene's. Runs are kept in the
+work directory and reused (scene_variant.run_cached).
 """
 import concurrent.futures
 import os
@@ -33,19 +35,19 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pailha_measurements import read_measurements
-from scene_variant import AVALANCHE_STEPPING, plastic_fraction_for, run_cached
+from scene_variant import AVALANCHE_STEPPING, plastic_fraction_for, run_cached, surface_variant
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-args = sys.argv[1:]
+surface_entries, suffix, surface_label, args = surface_variant(sys.argv[1:], __doc__)
 if len(args) < 1:
     sys.exit(__doc__)
 measured = read_measurements(args[0])
 exe = args[1] if len(args) > 1 else os.path.join(root, "build", "dilatant")
 png = args[2] if len(args) > 2 else os.path.join(
-    root, "doc", "validation", "inclined_plane_avalanche_contact_modulus.png")
+    root, "doc", "validation", "inclined_plane_avalanche_contact_modulus%s.png" % suffix)
 work = args[3] if len(args) > 3 else os.path.join(
-    root, "build", "inclined_plane_avalanche_contact_modulus_runs")
+    root, "build", "inclined_plane_avalanche_contact_modulus%s_runs" % suffix)
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 end_time = 150
 packings = [0.562, 0.568]
@@ -73,7 +75,8 @@ def run(case):
         "Initial state/Initial plastic solid fraction": "%g" % plastic[case],
         "Time stepping/End time": end_time,
         **AVALANCHE_STEPPING,
-        "Field output/Time between field output": end_time}, end_time)
+        "Field output/Time between field output": end_time,
+        **surface_entries}, end_time)
 
 
 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
@@ -130,7 +133,7 @@ for ax in (ax_u, ax_p):
     ax.set_xlim(0, end_time)
     ax.legend(fontsize=8)
 fig.suptitle("Loose avalanches: measured (points, Pailha et al. 2008) and computed "
-             "with a soft and a stiff contact law (lines)")
+             "with a soft and a stiff contact law (lines)\n" + surface_label)
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)

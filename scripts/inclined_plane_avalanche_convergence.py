@@ -5,13 +5,12 @@
 at steps of up to 0.01 s, and on 40 rows at steps of up to 0.05 and 0.0025
 s, and prints the surface velocity (probe at y = 4.7 mm) and the basal
 excess pore pressure at the end.
-  scripts/inclined_plane_avalanche_convergence.py [--packed-surface [--cell-weight-cap]]
+  scripts/inclined_plane_avalanche_convergence.py [surface flags]
       [--mesh-only] [build/dilatant] [end time (s)] [largest step of the mesh series (s)]
 
-With --packed-surface the surface cells are read as packed with the sharp
-surface, and with --cell-weight-cap also capped by the cell weight, as in
-scripts/plot_inclined_plane_avalanche.py. With --mesh-only the two runs
-at other steps are left out.
+The surface flags are those of scripts/plot_inclined_plane_avalanche.py
+(--help lists them); without one the runs read the surface as the scene
+does. With --mesh-only the two runs at other steps are left out.
 """
 import os
 import subprocess
@@ -19,23 +18,20 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import PACKED_SURFACE, write_variant
+from scene_variant import surface_variant, write_variant
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-flags = [a for a in sys.argv[1:] if a.startswith("--")]
-args = [a for a in sys.argv[1:] if not a.startswith("--")]
-if set(flags) - {"--packed-surface", "--cell-weight-cap", "--mesh-only"} or (
-        "--cell-weight-cap" in flags and "--packed-surface" not in flags):
+surface, _, _, args = surface_variant(sys.argv[1:], __doc__)
+mesh_only = "--mesh-only" in args
+args = [a for a in args if a != "--mesh-only"]
+if any(a.startswith("--") for a in args):
     sys.exit(__doc__)
-surface = dict(PACKED_SURFACE) if "--packed-surface" in flags else {}
-if "--cell-weight-cap" in flags:
-    surface["Two-phase flow/Surface cell pressure cap"] = "cell weight"
 exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
 end_time = float(args[1]) if len(args) > 1 else 5
 mesh_step = float(args[2]) if len(args) > 2 else 0.01
 variants = [(20, mesh_step), (40, mesh_step), (80, mesh_step)]
-if "--mesh-only" not in flags:
+if not mesh_only:
     variants += [(40, 0.05), (40, 0.0025)]
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 

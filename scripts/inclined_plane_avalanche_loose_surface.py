@@ -4,14 +4,15 @@
 0.561): runs it to the end time on 20 and 40 (the scene's) rows of cells
 with the surface cells read as packed ('Two-phase flow/Surface cell
 closures = packed part') and phi moved with the sharp surface ('Surface
-transport = sharp surface'), and on 40 rows with the closures of the cell
-means and upwind transport (the defaults), two runs at a time, all at
+transport = sharp surface'), p_ss capped by the cell below, and on 40 rows
+with the closures of the cell means and upwind transport (the code's
+defaults), two runs at a time, all at
 steps of up to 0.05 s;
 plots the basal excess pore pressure and the surface velocity
 against time and the final profiles of phi and u_s per row; prints the
 pressure and velocity at a few times and the state of the top rows at the
 end. Runs are kept in the work directory and reused when they reached the
-end time (delete it to rerun).
+end time with the same entries (scene_variant.run_cached).
   scripts/inclined_plane_avalanche_loose_surface.py [build/dilatant]
       [end time (s)] [png] [work directory]
 """
@@ -26,7 +27,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
+from scene_variant import AVALANCHE_STEPPING, CELL_MEANS, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -48,9 +49,7 @@ packed = dict(PACKED_SURFACE)
 variants = {
     "20 rows, packed, sharp": dict(packed, **{"Geometry/Y repetitions": 20}),
     "40 rows, packed, sharp": dict(packed),
-    "40 rows, cell mean": {
-        "Two-phase flow/Surface cell closures": "cell mean",
-        "Two-phase flow/Surface transport": "upwind"},
+    "40 rows, cell mean": dict(CELL_MEANS),
 }
 
 

@@ -5,7 +5,10 @@ regularisation lambda_r of the frictional viscosity: runs the scene to
 0.2 s at its 10 ms steps for several lambda_r and prints the surface
 velocity, the basal pore pressure, the number of steps, step cuts and
 Newton iterations.
-  scripts/inclined_plane_avalanche_regularisation.py [build/dilatant]
+  scripts/inclined_plane_avalanche_regularisation.py [surface flags] [build/dilatant]
+The surface flags are those of scripts/plot_inclined_plane_avalanche.py
+(--help lists them); without one the runs read the surface as the scene
+does.
 """
 import os
 import subprocess
@@ -13,11 +16,12 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import write_variant
+from scene_variant import surface_variant, write_variant
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
+surface, _, _, args = surface_variant(sys.argv[1:], __doc__)
+exe = args[0] if args else os.path.join(root, "build", "dilatant")
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 
 print("| lambda_r (1/s) | u_s(4.7 mm) at 0.2 s (m/s) | basal p at 0.2 s (Pa) | steps | "
@@ -29,7 +33,8 @@ with tempfile.TemporaryDirectory() as work:
         prm = os.path.join(work, regularisation + ".prm")
         write_variant(prm, scene, out, {
             "Granular rheology/Shear rate regularization": regularisation,
-            "Time stepping/End time": 0.2})
+            "Time stepping/End time": 0.2,
+            **surface})
         log = subprocess.run([exe, prm], check=True, capture_output=True, text=True).stdout
         s = read_statistics(os.path.join(out, "statistics"))
         print("| %s | %.4e | %.4f | %d | %d | %d |"

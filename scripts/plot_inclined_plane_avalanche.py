@@ -11,19 +11,9 @@ to the PNG, same name with _series.tsv): every 0.05 s up to 2 s, then
 every second (values at those times interpolated linearly between the
 steps, which are 0.05 s apart except after a step cut).
 Runs are kept in the work directory and reused when they reached the end
-time (delete it to rerun).
-  scripts/plot_inclined_plane_avalanche.py [--packed-surface] [build/dilatant]
+time with the same entries (scene_variant.run_cached).
+  scripts/plot_inclined_plane_avalanche.py [surface flags] [build/dilatant]
       [end time (s)] [png] [work directory]
-With --packed-surface the runs read the surface cells as packed
-('Two-phase flow/Surface cell closures = packed part') and move phi with
-the sharp surface ('Surface transport = sharp surface'); the figure, the
-series and the runs then carry '_packed_surface' in their names. With
---linear-cap as well, the p_ss of the surface cells is capped by the
-linear profile to their surface ('Surface cell pressure cap = linear
-profile'), and the names carry '_packed_surface_linear_cap'; with
---cell-weight-cap instead, by the weight of the cell's grains spread over
-the cell ('Surface cell pressure cap = cell weight'), and the names carry
-'_packed_surface_cell_weight_cap'.
 """
 import concurrent.futures
 import os
@@ -37,27 +27,17 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from avalanche_steady_state import PHI_INF, VISCOUS_NUMBER, steady_layer
-from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
+from scene_variant import AVALANCHE_STEPPING, describe_surface, run_cached, surface_variant
 from statistics_file import read_statistics, series_times, write_series
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-packed_surface = "--packed-surface" in sys.argv[1:]
-caps = {"--linear-cap": "linear profile", "--cell-weight-cap": "cell weight"}
-cap = [a for a in sys.argv[1:] if a in caps]
-if len(cap) > 1 or (cap and not packed_surface):
-    sys.exit("one of %s, with --packed-surface" % ", ".join(caps))
-args = [a for a in sys.argv[1:] if a != "--packed-surface" and a not in caps]
-suffix = ("_packed_surface" if packed_surface else "") + (
-    cap[0][1:].replace("-", "_") if cap else "")
+surface_entries, suffix, surface_label, args = surface_variant(sys.argv[1:], __doc__)
 exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
 end_time = float(args[1]) if len(args) > 1 else 800
 png = args[2] if len(args) > 2 else os.path.join(
     root, "doc", "verification", "inclined_plane_avalanche%s.png" % suffix)
 work = args[3] if len(args) > 3 else os.path.join(
     root, "build", "inclined_plane_avalanche%s_runs" % suffix)
-surface_entries = dict(PACKED_SURFACE) if packed_surface else {}
-if cap:
-    surface_entries["Two-phase flow/Surface cell pressure cap"] = caps[cap[0]]
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 plastic_fractions = (0.519, 0.537, 0.556, 0.566, 0.575)
 
@@ -130,15 +110,12 @@ ax_y.set_ylabel("y (mm)")
 ax_y.set_title(r"lines: steady $\mu(I_v)$ profile, $\phi = \phi_\infty$, p = 0", fontsize=9)
 ax_y.legend(fontsize=7)
 fig.suptitle(r"Avalanche down 25$^\circ$ with dilatancy ($\phi_c$ = 0.585), five initial packings"
-             + (", surface cells packed, sharp surface" if packed_surface else "")
-             + (", surface cap: %s" % caps[cap[0]] if cap else ""))
+             + "\n" + surface_label)
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print("wrote " + png)
 write_series(os.path.splitext(png)[0] + "_series.tsv",
              "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm): solid velocity along the slope at y = 4.7 mm "
              "and basal excess pore pressure at (0.175 mm, 0), written by scripts/plot_inclined_plane_avalanche.py"
-             + (" --packed-surface (Surface cell closures = packed part, Surface transport = sharp surface)"
-                if packed_surface else "")
-             + (" %s (Surface cell pressure cap = %s)" % (cap[0], caps[cap[0]]) if cap else ""),
+             + "; surface: " + describe_surface(surface_entries, surface_label),
              series_header, series_columns)

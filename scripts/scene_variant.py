@@ -7,12 +7,21 @@ import sys
 
 from statistics_file import read_statistics
 
-# The experimental reading of the surface of a packing: the surface cells
-# read as packed and phi moved with the sharp surface (doc/model.md,
-# "Surface cells", "Transport of phi").
+# Readings of the surface of a packing (doc/model.md, "Surface cells",
+# "Transport of phi"). The avalanche scene reads its surface cells as
+# packed, moves phi with the sharp surface and caps the surface cell's p_ss
+# by the cell weight; a variant that passes no surface entries runs that.
+# PACKED_SURFACE: the same with the cap by the cell below (the scripts add
+# the other caps to it); CELL_MEANS: the code's defaults, each cell read by
+# its mean phi, upwind transport.
 PACKED_SURFACE = {
     "Two-phase flow/Surface cell closures": "packed part",
-    "Two-phase flow/Surface transport": "sharp surface"}
+    "Two-phase flow/Surface transport": "sharp surface",
+    "Two-phase flow/Surface cell pressure cap": "cell below"}
+CELL_MEANS = {
+    "Two-phase flow/Surface cell closures": "cell mean",
+    "Two-phase flow/Surface transport": "upwind",
+    "Two-phase flow/Surface cell pressure cap": "cell below"}
 
 
 # The stepping of the long avalanche runs: steps of up to 0.05 s; a failed
@@ -38,19 +47,65 @@ def write_variant(path, scene, output_directory, entries):
             f.write("end\n" * len(sections))
 
 
+def read_entries(path, into=None, sections=()):
+    """The entries set in a parameter file, {"Subsection/Entry": value},
+    following 'include' (relative to the working directory, as the
+    executable reads it); later settings override earlier ones."""
+    into = {} if into is None else into
+    sections = list(sections)
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line.startswith("include "):
+                read_entries(line[len("include "):].strip(), into, sections)
+            elif line.startswith("subsection "):
+                sections.append(line[len("subsection "):].strip())
+            elif line == "end":
+                sections.pop()
+            elif line.startswith("set "):
+                name, value = line[len("set "):].split("=", 1)
+                into["/".join(sections + [name.strip()])] = " ".join(value.split())
+    return into
+
+
+def same_value(a, b):
+    try:
+        return float(a) == float(b)
+    except ValueError:
+        return a == b
+
+
+def run_matches(output_directory, variant):
+    """Whether the expanded parameters a run wrote (parameters.prm) hold
+    every entry the variant file sets, with its value (the output directory
+    aside, so that a run may be moved)."""
+    expanded = os.path.join(output_directory, "parameters.prm")
+    if not os.path.exists(expanded):
+        return False
+    written = read_entries(expanded)
+    return all(name == "Output directory" or
+               (name in written and same_value(written[name], value))
+               for name, value in read_entries(variant).items())
+
+
 def run_cached(exe, scene, output_directory, entries, end_time):
     """Run the scene with entries as output_directory + '.prm', its log in
     output_directory + '.log', unless a run there (statistics and log)
-    already reached end_time."""
+    already reached end_time with the same entries (those of the scene and
+    of the variant, as its expanded parameters show; an entry neither sets
+    is not compared, so a changed default is not seen). A run that stopped
+    early, or with other entries, is run again from the start."""
     statistics = os.path.join(output_directory, "statistics")
     log_file = output_directory + ".log"
-    if os.path.exists(statistics) and os.path.exists(log_file):
+    variant = output_directory + ".prm"
+    write_variant(variant, scene, output_directory, entries)
+    if os.path.exists(statistics) and os.path.exists(log_file) and \
+            run_matches(output_directory, variant):
         s = read_statistics(statistics)
         if len(s["Time (s)"]) and s["Time (s)"][-1] >= end_time * (1 - 1e-12):
             return
-    write_variant(output_directory + ".prm", scene, output_directory, entries)
     with open(log_file, "w") as log:
-        subprocess.run([exe, output_directory + ".prm"], check=True, stdout=log,
+        subprocess.run([exe, variant], check=True, stdout=log,
                        stderr=subprocess.STDOUT)
 
 
@@ -89,3 +144,51 @@ def plastic_fraction_for(exe, scene, work, phi_0, entries=None):
     if abs(fb) >= 1e-5:
         sys.exit("no phi_pl,0 found for phi_0 = %g" % phi_0)
     return round(b, 5)
+
+
+SURFACE_FLAGS_HELP = """Surface of the packing: without a flag the scene's own (surface cells
+read as packed, sharp surface, p_ss capped by the cell weight);
+--cell-means: the code's defaults (cell means, upwind transport), names
+carry '_cell_means'; --packed-surface: packed and sharp, capped by the cell
+below, names carry '_packed_surface'; with --linear-cap or
+--cell-weight-cap as well, capped by the linear profile or the cell weight
+(the latter is the scene's reading), names carry '_linear_cap' or
+'_cell_weight_cap' after that."""
+
+
+def surface_variant(argv, usage):
+    """Read the surface flags of SURFACE_FLAGS_HELP from argv: returns the
+    entries, the suffix of the names, a label for figures and series, and
+    the other arguments. With --help: print usage and the flags, exit."""
+    if "--help" in argv:
+        print(usage.rstrip() + "\n" + SURFACE_FLAGS_HELP)
+        sys.exit(0)
+    caps = {"--linear-cap": "linear profile", "--cell-weight-cap": "cell weight"}
+    flags = {"--cell-means", "--packed-surface", *caps}
+    given = [a for a in argv if a in flags]
+    rest = [a for a in argv if a not in flags]
+    cap = [a for a in given if a in caps]
+    packed = "--packed-surface" in given
+    if "--cell-means" in given:
+        if len(given) > 1:
+            sys.exit("--cell-means stands alone")
+        return dict(CELL_MEANS), "_cell_means", "cell means, upwind transport", rest
+    if len(cap) > 1 or (cap and not packed):
+        sys.exit("one of %s, with --packed-surface" % ", ".join(caps))
+    if not packed:
+        return {}, "", "surface cells packed, sharp surface, cell-weight cap", rest
+    entries = dict(PACKED_SURFACE)
+    if cap:
+        entries["Two-phase flow/Surface cell pressure cap"] = caps[cap[0]]
+    return (entries, "_packed_surface" + (cap[0][1:].replace("-", "_") if cap else ""),
+            "surface cells packed, sharp surface, cap: %s"
+            % entries["Two-phase flow/Surface cell pressure cap"], rest)
+
+
+def describe_surface(entries, label):
+    """The label of a surface variant with its entries, for the header of
+    a series file."""
+    if not entries:
+        return label + " (the scene's)"
+    return label + " (%s)" % ", ".join(
+        "%s = %s" % (name.split("/")[-1], value) for name, value in entries.items())

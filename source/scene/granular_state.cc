@@ -54,10 +54,12 @@ namespace dilatant
       "top of the packing below it: its p_ss is held to at most the p_ss of "
       "the cell below, in the cell's share s. 'cell mean': phi_e = phi "
       "everywhere: a partly filled surface cell cannot carry its weight by "
-      "its solid pressure. Experimental; use it with 'Surface transport = "
-      "sharp surface', with which the loose avalanche's pore pressure drains "
-      "on 20 and 40 rows and the dense layers no longer stop in Newton "
-      "(doc/model.md, 'Surface cells').");
+      "its solid pressure. Use 'packed part' with 'Surface transport = "
+      "sharp surface' and 'Surface cell pressure cap = cell weight', as "
+      "the avalanche scene "
+      "does: then loose and dense layers end on the steady flow within the "
+      "mesh error (doc/model.md, 'Surface cells'; "
+      "doc/verification/inclined_plane_avalanche.md).");
     prm.declare_entry(
       "Surface cell pressure cap",
       "cell below",
@@ -75,7 +77,9 @@ namespace dilatant
       "cells, as the discretisation spreads them (1/(1 + 2 f) on a uniform "
       "mesh under clear fluid), with the grains of the cell above; in the "
       "share of that cell that has more grains on it, the p_ss below. "
-      "Experimental (doc/model.md, 'Surface cells').");
+      "'cell below' over-loads a dense layer, 'linear profile' leaves a "
+      "loose one a lasting pore pressure; 'cell weight' is the avalanche "
+      "scene's (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 

@@ -222,8 +222,8 @@ namespace dilatant
                         "the fill phi/phi_e = 'Surface outflow onset fill' "
                         "to 1 when full: a cell inside a packing (s ~ 0) is "
                         "the upwind cell. Conservative; needs 'Transport "
-                        "solid fraction' and gravity. Experimental "
-                        "(doc/model.md, 'Transport of phi').");
+                        "solid fraction' and gravity; the avalanche "
+                        "scene's (doc/model.md, 'Transport of phi').");
       prm.declare_entry("Surface outflow onset fill",
                         "0.9",
                         Patterns::Double(0., 0.999),
