@@ -44,7 +44,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pailha_measurements import read_series
-from scene_variant import AVALANCHE_STEPPING, CELL_MEANS, PACKED_SURFACE, run_cached
+from scene_variant import AVALANCHE_STEPPING, CELL_MEANS, SCENE_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -162,8 +162,7 @@ common = {
     "Field output/Time between field output": 620}
 variants = {
     "cell means": dict(CELL_MEANS),
-    "packed surface, cell-weight cap": {
-        **PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell weight"}}
+    "packed surface, cell-weight cap": dict(SCENE_SURFACE)}
 os.makedirs(work, exist_ok=True)
 
 

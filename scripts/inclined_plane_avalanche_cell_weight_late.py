@@ -21,7 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from avalanche_steady_state import steady_layer
-from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
+from scene_variant import AVALANCHE_STEPPING, SCENE_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -30,7 +30,7 @@ exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
 work = args[1] if len(args) > 1 else os.path.join(
     root, "build", "inclined_plane_avalanche_cell_weight_late_runs")
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
-surface = {**PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell weight"}
+surface = dict(SCENE_SURFACE)
 
 # name: (phi_pl,0, rows, end time (s), time between field output (s))
 cases = {"0.566": (0.566, 40, 2400, 400),

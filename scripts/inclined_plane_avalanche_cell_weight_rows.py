@@ -23,7 +23,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from field_file import cell_rows, output_at, weight_above_centres
-from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
+from scene_variant import AVALANCHE_STEPPING, SCENE_SURFACE, run_cached
 from statistics_file import read_statistics
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -43,8 +43,7 @@ def run(phi_pl):
         "Time stepping/End time": "%g" % end_time,
         **AVALANCHE_STEPPING,
         "Field output/Time between field output": "%g" % end_time,
-        **PACKED_SURFACE,
-        "Two-phase flow/Surface cell pressure cap": "cell weight"}, end_time)
+        **SCENE_SURFACE}, end_time)
 
 
 os.makedirs(work, exist_ok=True)

@@ -10,7 +10,8 @@ from statistics_file import read_statistics
 # Readings of the surface of a packing (doc/model.md, "Surface cells",
 # "Transport of phi"). The avalanche scene reads its surface cells as
 # packed, moves phi with the sharp surface and caps the surface cell's p_ss
-# by the cell weight; a variant that passes no surface entries runs that.
+# by the cell weight; a variant that passes no surface entries runs that,
+# SCENE_SURFACE names it for a script that compares it with another.
 # PACKED_SURFACE: the same with the cap by the cell below (the scripts add
 # the other caps to it); CELL_MEANS: the code's defaults, each cell read by
 # its mean phi, upwind transport.
@@ -18,6 +19,8 @@ PACKED_SURFACE = {
     "Two-phase flow/Surface cell closures": "packed part",
     "Two-phase flow/Surface transport": "sharp surface",
     "Two-phase flow/Surface cell pressure cap": "cell below"}
+SCENE_SURFACE = {
+    **PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell weight"}
 CELL_MEANS = {
     "Two-phase flow/Surface cell closures": "cell mean",
     "Two-phase flow/Surface transport": "upwind",

@@ -55,10 +55,9 @@ namespace dilatant
       "the cell below, in the cell's share s. 'cell mean': phi_e = phi "
       "everywhere: a partly filled surface cell cannot carry its weight by "
       "its solid pressure. Use 'packed part' with 'Surface transport = "
-      "sharp surface' and 'Surface cell pressure cap = cell weight', as "
-      "the avalanche scene "
-      "does: then loose and dense layers end on the steady flow within the "
-      "mesh error (doc/model.md, 'Surface cells'; "
+      "sharp surface' and 'Surface cell pressure cap = cell weight', as the "
+      "avalanche scene does: then loose and dense layers end on the steady "
+      "flow within the mesh error (doc/model.md, 'Surface cells'; "
       "doc/verification/inclined_plane_avalanche.md).");
     prm.declare_entry(
       "Surface cell pressure cap",
