@@ -1,7 +1,7 @@
 #include <dilatant/command_line.h>
 #include <dilatant/input_error.h>
 #include <dilatant/parameter_file.h>
-#include <dilatant/simulator.h>
+#include <dilatant/simulator/simulator.h>
 #include <dilatant/verification/flow_convergence_study.h>
 #include <dilatant/verification/flow_solver_benchmark.h>
 

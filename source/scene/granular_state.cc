@@ -369,5 +369,23 @@ namespace dilatant
     return report;
   }
 
+  template <int dim>
+  Vector<float>
+  GranularState<dim>::cell_contact_pressure(const TransportSystem<dim>      &transport,
+                                            const physics::GranularRheology &law) const
+  {
+    const auto   &dofs = transport.get_dof_handler();
+    Vector<float> p_c(dofs.get_triangulation().n_active_cells());
+    std::vector<types::global_dof_index> index(1);
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(index);
+          p_c[cell->active_cell_index()] =
+            physics::contact_pressure(law, transport.solid_fraction()[index[0]], plastic_fraction(index[0]));
+        }
+    return p_c;
+  }
+
   template class GranularState<2>;
 } // namespace dilatant

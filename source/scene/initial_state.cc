@@ -36,16 +36,6 @@ namespace dilatant
                         "phi_pl,0 of the lithostatic column (the paper: "
                         "0.609 dense, 0.54 loose Rondon columns). Units: "
                         "none.");
-      prm.declare_entry("Settling time",
-                        "0",
-                        Patterns::Double(0.),
-                        "A sedimentation stage before the release: the run "
-                        "starts at t = -(this time) with the column held by "
-                        "its gate (the vertical line x = 'Column length' over "
-                        "the tank height, impermeable and free-slip for both "
-                        "phases), which is removed at t = 0. The "
-                        "grains settle onto their contact pressure "
-                        "meanwhile. 0: no settling stage. Units: s.");
       prm.declare_entry("Solid fraction function",
                         "",
                         Patterns::Anything(),
@@ -71,7 +61,6 @@ namespace dilatant
                     "it must be below random close packing, 0.625");
       profile                  = prm.get("Column profile");
       initial_plastic_fraction = prm.get_double("Initial plastic solid fraction");
-      settling_time            = prm.get_double("Settling time");
       const std::string expression = prm.get("Solid fraction function");
       solid_fraction_function.reset();
       if (!expression.empty())

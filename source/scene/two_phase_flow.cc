@@ -231,45 +231,6 @@ namespace dilatant
                         "phi/phi_e of a surface cell from which its grains "
                         "begin to leave through its upper face (all of them "
                         "at fill 1). Units: none.");
-      prm.declare_entry("Maximum nonlinear iterations",
-                        "20",
-                        Patterns::Integer(1),
-                        "Most nonlinear (Picard or Newton) iterations per "
-                        "time step (drag depends on |u_f - u_s|, convection "
-                        "on u, the frictional viscosity on |S| and p_s). A "
-                        "step that does not converge within them is "
-                        "restarted once with damped updates ('Restart "
-                        "damping', frictional viscosity only), then cut "
-                        "('Time stepping/Maximum step cuts'), and finally "
-                        "stops the run.");
-      prm.declare_entry("Restart damping",
-                        "0.5",
-                        Patterns::Double(0., 1.),
-                        "With the frictional viscosity ('Solid viscosity "
-                        "model = granular rheology'): when the nonlinear "
-                        "iterations of a step's flow do not converge within 'Maximum nonlinear "
-                        "iterations', they start again from the step's "
-                        "first iterate and take only this fraction of each "
-                        "update while the relative residual (as in "
-                        "'Nonlinear tolerance') is above 'Restart damping "
-                        "residual', full updates below it; only if these "
-                        "fail too is the step cut. Full Newton updates "
-                        "overshoot where the plastic viscosity changes "
-                        "fast, e.g. in short first steps from rest. 1: no "
-                        "restart. Must be > 0. Units: none.");
-      prm.declare_entry("Restart damping residual",
-                        "0.1",
-                        Patterns::Double(0., 1.),
-                        "Relative residual below which the restarted "
-                        "iterations take full updates ('Restart damping'). "
-                        "Units: none.");
-      prm.declare_entry("Nonlinear tolerance",
-                        "1e-8",
-                        Patterns::Double(0.),
-                        "Picard iterations stop when the residual of the "
-                        "latest iterate, in the system assembled with it, "
-                        "is below this fraction of max(|b|, |A u|) (l2 "
-                        "norms). Units: none.");
       prm.enter_subsection("Clear fluid");
       {
         prm.declare_entry("Residual solid fraction",
@@ -369,14 +330,6 @@ namespace dilatant
                     prm.get("Surface transport"),
                     "needs gravity to tell the upper face: set "
                     "'Materials/Gravitational acceleration' above 0");
-      max_nonlinear_iterations = prm.get_integer("Maximum nonlinear iterations");
-      nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
-      restart_damping          = prm.get_double("Restart damping");
-      restart_damping_residual = prm.get_double("Restart damping residual");
-      require_entry(restart_damping > 0,
-                    "Two-phase flow/Restart damping",
-                    prm.get("Restart damping"),
-                    "must be > 0 (1: no restart)");
       iterated_coupling = prm.get("Coupling scheme") == "iterated";
       coupling_tolerance      = prm.get_double("Coupling tolerance");
       max_coupling_iterations = prm.get_integer("Maximum coupling iterations");

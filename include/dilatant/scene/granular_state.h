@@ -6,6 +6,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/vector.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 namespace dilatant
@@ -106,6 +107,14 @@ namespace dilatant
                   const physics::GranularRheology             &law,
                   const double fluid_dynamic_viscosity,
                   const double dt);
+
+    /**
+     * p_c(phi, phi_pl) per cell of @p transport's triangulation, by active
+     * cell index (the locally owned cells; 0 elsewhere).
+     */
+    dealii::Vector<float>
+    cell_contact_pressure(const TransportSystem<dim>      &transport,
+                          const physics::GranularRheology &law) const;
 
     /** phi_pl of a cell (its DoF index in the phi layout). */
     double

@@ -81,8 +81,6 @@ namespace dilatant
     std::string profile                   = "uniform";
     double      initial_plastic_fraction = 0.609;
 
-    /** Length of the settling stage behind the gate before t = 0 (s). */
-    double settling_time = 0;
 
     /** A user function phi(x, y) that replaces the column, if given. */
     std::shared_ptr<dealii::FunctionParser<dim>> solid_fraction_function;

@@ -134,17 +134,6 @@ namespace dilatant
     /** Newton (not Picard) linearisation of the frictional viscosity. */
     bool newton = true;
 
-    unsigned int max_nonlinear_iterations = 20;
-    double       nonlinear_tolerance      = 1e-8;
-    /**
-     * A step's flow iterations that do not converge start again from the
-     * step's first iterate, each update scaled by restart_damping while
-     * the relative residual exceeds restart_damping_residual (full updates
-     * below it). 1: no restart.
-     */
-    double restart_damping          = 0.5;
-    double restart_damping_residual = 0.1;
-
     /**
      * 'Coupling scheme': whether a step repeats flow and transport until
      * phi and phi_pl at its end change between two passes by at most

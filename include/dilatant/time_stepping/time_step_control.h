@@ -1,5 +1,5 @@
-#ifndef dilatant_discretization_time_step_control_h
-#define dilatant_discretization_time_step_control_h
+#ifndef dilatant_time_stepping_time_step_control_h
+#define dilatant_time_stepping_time_step_control_h
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -32,6 +32,7 @@ namespace dilatant
     unsigned int max_step_cuts      = 4;
     double       max_plastic_change = 1e-3;
     double       max_solid_fraction_change = 0.05;
+    double       max_step_growth           = 1.2;
   };
 } // namespace dilatant
 

@@ -1,4 +1,4 @@
-#include <dilatant/discretization/time_step_control.h>
+#include <dilatant/time_stepping/time_step_control.h>
 #include <dilatant/input_error.h>
 
 #include <algorithm>
@@ -34,8 +34,14 @@ namespace dilatant
                         "up to 1), and the fluid and the relative velocity "
                         "u_f - u_s at most this fraction of the smallest "
                         "cell (at the largest nodal speeds of the last "
-                        "step); a step grows by at most a factor 1.2 over "
-                        "the previous one. Units: none.");
+                        "step). Units: none.");
+      prm.declare_entry("Maximum step growth",
+                        "1.2",
+                        Patterns::Double(1.),
+                        "A step is at most this factor longer than the "
+                        "previous one, so that a step after a short one "
+                        "(a cut, a Courant-limited start) does not jump to "
+                        "rates the last step has not seen. Units: none.");
       prm.declare_entry("Maximum solid fraction change",
                         "0.05",
                         Patterns::Double(0.),
@@ -75,6 +81,7 @@ namespace dilatant
       max_step_cuts      = prm.get_integer("Maximum step cuts");
       max_plastic_change = prm.get_double("Maximum plastic fraction change");
       max_solid_fraction_change = prm.get_double("Maximum solid fraction change");
+      max_step_growth           = prm.get_double("Maximum step growth");
       require_entry(max_courant_number > 0,
                     "Time stepping/Maximum Courant number",
                     prm.get("Maximum Courant number"),

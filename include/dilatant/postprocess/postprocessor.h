@@ -1,0 +1,62 @@
+#ifndef dilatant_postprocess_postprocessor_h
+#define dilatant_postprocess_postprocessor_h
+
+#include <dilatant/discretization/flow_system.h>
+#include <dilatant/discretization/transport_system.h>
+#include <dilatant/output/statistics.h>
+#include <dilatant/physics/granular_rheology.h>
+#include <dilatant/scene/granular_state.h>
+#include <dilatant/simulator/flow_step_report.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <string>
+
+namespace dilatant
+{
+  /** The state after a recorded step, and what the step did. */
+  template <int dim>
+  struct StepRecord
+  {
+    unsigned int step;
+    double       time;
+    double       step_size;
+    const FlowSystem<dim> &flow_system;
+    /** The flow solution as shown (pressure at zero mean where no boundary
+     *  sets its level), ghosted. */
+    const dealii::TrilinosWrappers::MPI::Vector &flow;
+    const FlowStepReport                        &flow_report;
+    const TransportSystem<dim>                  &transport_system;
+    const TransportReport                       &transport;
+    /** What limited the step size ("-" at step 0). */
+    const std::string                           &step_limit;
+    const GranularState<dim>                    &granular;
+    const GranularSourceReport                  &sources;
+    const physics::GranularRheology             &law;
+  };
+
+  /**
+   * A postprocessor of the time steps: it adds its own columns to the
+   * statistics and writes its own lines of the log. The Simulator keeps
+   * those the scene needs and runs them in order after every step.
+   */
+  template <int dim>
+  class Postprocessor
+  {
+  public:
+    virtual ~Postprocessor() = default;
+
+    /**
+     * Add this postprocessor's values of the step to @p statistics and
+     * write its lines (whole lines, or none) to @p log. The log keeps its
+     * number format from line to line: a line sets the format it needs.
+     */
+    virtual void
+    execute(const StepRecord<dim>      &record,
+            Statistics                 &statistics,
+            dealii::ConditionalOStream &log) = 0;
+  };
+} // namespace dilatant
+
+#endif

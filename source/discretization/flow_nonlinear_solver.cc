@@ -1,0 +1,223 @@
+#include <dilatant/discretization/flow_nonlinear_solver.h>
+#include <dilatant/input_error.h>
+
+#include <cmath>
+
+namespace dilatant
+{
+  using namespace dealii;
+
+  template <int dim>
+  void
+  FlowNonlinearSolver<dim>::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Two-phase flow");
+    prm.declare_entry("Maximum nonlinear iterations",
+                      "20",
+                      Patterns::Integer(1),
+                      "Most nonlinear (Picard or Newton) iterations per "
+                      "time step (drag depends on |u_f - u_s|, convection "
+                      "on u, the frictional viscosity on |S| and p_s). A "
+                      "step that does not converge within them is "
+                      "restarted once with damped updates ('Restart "
+                      "damping', frictional viscosity only), then cut "
+                      "('Time stepping/Maximum step cuts'), and finally "
+                      "stops the run.");
+    prm.declare_entry("Restart damping",
+                      "0.5",
+                      Patterns::Double(0., 1.),
+                      "With the frictional viscosity ('Solid viscosity "
+                      "model = granular rheology'): when the nonlinear "
+                      "iterations of a step's flow do not converge within 'Maximum nonlinear "
+                      "iterations', they start again from the step's "
+                      "first iterate and take only this fraction of each "
+                      "update while the relative residual (as in "
+                      "'Nonlinear tolerance') is above 'Restart damping "
+                      "residual', full updates below it; only if these "
+                      "fail too is the step cut. Full Newton updates "
+                      "overshoot where the plastic viscosity changes "
+                      "fast, e.g. in short first steps from rest. 1: no "
+                      "restart. Must be > 0. Units: none.");
+    prm.declare_entry("Restart damping residual",
+                      "0.1",
+                      Patterns::Double(0., 1.),
+                      "Relative residual below which the restarted "
+                      "iterations take full updates ('Restart damping'). "
+                      "Units: none.");
+    prm.declare_entry("Nonlinear tolerance",
+                      "1e-8",
+                      Patterns::Double(0.),
+                      "Picard iterations stop when the residual of the "
+                      "latest iterate, in the system assembled with it, "
+                      "is below this fraction of max(|b|, |A u|) (l2 "
+                      "norms). Units: none.");
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  FlowNonlinearSolver<dim>::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Two-phase flow");
+    max_iterations           = prm.get_integer("Maximum nonlinear iterations");
+    tolerance                = prm.get_double("Nonlinear tolerance");
+    restart_damping          = prm.get_double("Restart damping");
+    restart_damping_residual = prm.get_double("Restart damping residual");
+    require_entry(restart_damping > 0,
+                  "Two-phase flow/Restart damping",
+                  prm.get("Restart damping"),
+                  "must be > 0 (1: no restart)");
+    prm.leave_subsection();
+  }
+
+
+
+  namespace
+  {
+    /**
+     * |A u - b| / max(|b|, |A u|) over the DoFs that are not constrained
+     * (their rows only hold the constraint, whose values distribute() sets).
+     */
+    double
+    relative_residual(const TrilinosWrappers::SparseMatrix &A,
+                      const TrilinosWrappers::MPI::Vector  &u,
+                      const TrilinosWrappers::MPI::Vector  &b,
+                      const AffineConstraints<double>      &constraints,
+                      const double                          tolerance,
+                      bool                                 &converged)
+    {
+      TrilinosWrappers::MPI::Vector Au(b);
+      A.vmult(Au, u);
+      TrilinosWrappers::MPI::Vector residual(Au);
+      residual -= b;
+      TrilinosWrappers::MPI::Vector b_free(b);
+      constraints.set_zero(residual);
+      constraints.set_zero(Au);
+      constraints.set_zero(b_free);
+      const double scale = std::max(b_free.l2_norm(), Au.l2_norm());
+      converged          = residual.l2_norm() <= tolerance * scale;
+      return residual.l2_norm() / scale;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  bool
+  FlowNonlinearSolver<dim>::iterate_to_convergence(
+    FlowSystem<dim>               &system,
+    FlowSolver                    &linear_solver,
+    const Assembler               &assemble,
+    const Problem                 &problem,
+    const double                   damping,
+    const double                   damped_residual,
+    TrilinosWrappers::MPI::Vector &iterate,
+    NonlinearSolveReport          &report,
+    std::string                   &failure) const
+  {
+    const AffineConstraints<double> &constraints = system.get_constraints();
+    const bool block_preconditioner = linear_solver.needs_block_preconditioner();
+    const std::vector<std::vector<bool>> constant_modes =
+      block_preconditioner ? system.constant_modes() : std::vector<std::vector<bool>>();
+    TrilinosWrappers::MPI::Vector ghosted_iterate = system.make_ghosted_vector();
+    ghosted_iterate                               = iterate;
+    TrilinosWrappers::MPI::Vector last_iterate;
+    double                        residual = 1;
+    for (unsigned int k = 0;; ++k)
+      {
+        // A system that does not depend on the iterate needs one solve.
+        if (k > 0 && !problem.nonlinear)
+          break;
+        assemble(ghosted_iterate);
+        const auto &A = system.get_matrix();
+        const auto &b = system.get_rhs();
+
+        // Converged when the latest iterate solves the system assembled
+        // with it.
+        if (k > 0)
+          {
+            bool converged = false;
+            residual = relative_residual(A, iterate, b, constraints, tolerance, converged);
+            if (converged)
+              break;
+            if (k == max_iterations)
+              {
+                failure = "the " + problem.scheme + " iterations of the flow at t = " +
+                          format_number(problem.time) + " s did not converge in " +
+                          std::to_string(max_iterations) +
+                          " iterations (relative residual " + format_number(residual) + ")";
+                return false;
+              }
+          }
+
+        const bool damped = damping < 1 && residual > damped_residual;
+        if (damped)
+          last_iterate = iterate;
+        const SolverReport solve = linear_solver.solve(
+          A,
+          iterate,
+          b,
+          block_preconditioner ? &system.get_block_preconditioner() : nullptr,
+          constant_modes);
+        if (damped)
+          iterate.sadd(damping, 1 - damping, last_iterate);
+        constraints.distribute(iterate);
+        ghosted_iterate = iterate;
+        ++report.nonlinear_iterations;
+        report.linear_iterations += solve.iterations;
+        report.factorizations += solve.factorised ? 1 : 0;
+        report.solver = solve.solver;
+        if (!std::isfinite(iterate.l2_norm()))
+          {
+            failure = "the flow solution at t = " + format_number(problem.time) +
+                      " s is not finite";
+            return false;
+          }
+      }
+    return true;
+  }
+
+
+
+  template <int dim>
+  NonlinearSolveReport
+  FlowNonlinearSolver<dim>::solve(FlowSystem<dim>               &system,
+                                  FlowSolver                    &linear_solver,
+                                  const Assembler               &assemble,
+                                  const Problem                 &problem,
+                                  TrilinosWrappers::MPI::Vector &iterate) const
+  {
+    system.get_constraints().distribute(iterate);
+    const TrilinosWrappers::MPI::Vector first_iterate = iterate;
+    NonlinearSolveReport                report;
+    std::string                         failure;
+    bool converged = iterate_to_convergence(
+      system, linear_solver, assemble, problem, 1., 0., iterate, report, failure);
+    if (!converged && restart_damping < 1 && problem.damped_restart)
+      {
+        iterate = first_iterate;
+        std::string restart_failure;
+        converged        = iterate_to_convergence(system,
+                                           linear_solver,
+                                           assemble,
+                                           problem,
+                                           restart_damping,
+                                           restart_damping_residual,
+                                           iterate,
+                                           report,
+                                           restart_failure);
+        report.restarted = true;
+        failure += ", nor when restarted with damped updates: " + restart_failure;
+      }
+    if (!converged)
+      throw std::runtime_error(failure +
+                               "; see 'Two-phase flow/Maximum nonlinear "
+                               "iterations'" +
+                               (report.restarted ? " and 'Restart damping'." : "."));
+    return report;
+  }
+
+  template class FlowNonlinearSolver<2>;
+} // namespace dilatant
