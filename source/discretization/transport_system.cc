@@ -1,7 +1,8 @@
+#include <dilatant/discretization/cell_field.h>
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/packing_surface.h>
 #include <dilatant/discretization/transport_system.h>
-#include <dilatant/discretization/vertical_neighbours.h>
+#include <dilatant/discretization/cell_neighbours.h>
 #include <dilatant/physics/granular_rheology.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -55,14 +56,10 @@ namespace dilatant
   double
   TransportSystem<dim>::solid_volume() const
   {
-    double                               local = 0;
-    std::vector<types::global_dof_index> index(1);
+    double local = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          cell->get_dof_indices(index);
-          local += phi[index[0]] * cell->measure();
-        }
+        local += cell_value(phi, cell) * cell->measure();
     return Utilities::MPI::sum(local, dof_handler.get_communicator());
   }
 
@@ -149,11 +146,7 @@ namespace dilatant
   {
     TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
                                         dof_handler.get_communicator());
-    std::vector<types::global_dof_index> index(1);
-    const auto value = [&](const auto &cell) {
-      cell->get_dof_indices(index);
-      return std::max(double(phi[index[0]]), 0.);
-    };
+    const auto value = [&](const auto &cell) { return std::max(cell_value(phi, cell), 0.); };
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -162,8 +155,7 @@ namespace dilatant
           const auto [phi_below, phi_above] =
             values_below_and_above(cell, unit_down, value);
           const double phi_K = value(cell);
-          cell->get_dof_indices(index);
-          owned[index[0]] =
+          owned[cell_dof(cell)] =
             phi_below < 0 || phi_above < 0 ?
               1. :
               surface_outflow_share(phi_K,
@@ -191,15 +183,14 @@ namespace dilatant
     TransportReport report;
     const MPI_Comm  comm = dof_handler.get_communicator();
     TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(), comm);
-    std::vector<types::global_dof_index> index(1), neighbor_index(1);
     const TrilinosWrappers::MPI::Vector outflow_share =
       sharp_surface ? surface_outflow_shares() : TrilinosWrappers::MPI::Vector();
 
     for_each_cell_fluxes(
       dof_handler, flow_dofs, flow_solution,
       [&](const auto &cell, const std::vector<double> &fluxes) {
-        cell->get_dof_indices(index);
-        const double own    = phi[index[0]];
+        const auto   i      = cell_dof(cell);
+        const double own    = phi[i];
         double       change = 0, outflow = 0;
         // With the sharp surface, what crosses the face below (above) the
         // cell is the share of the upwind phi that the cell below (this
@@ -214,7 +205,7 @@ namespace dilatant
               {
                 outflow += flux;
                 change += flux * own *
-                          (int(face_no) == vertical[1] ? outflow_share[index[0]] : 1.);
+                          (int(face_no) == vertical[1] ? outflow_share[i] : 1.);
               }
             else if (const auto neighbor = cell_across(cell, face_no);
                      neighbor.state() == IteratorState::valid)
@@ -225,14 +216,12 @@ namespace dilatant
                 AssertThrow(!neighbor->has_children(),
                             ExcMessage("Transport on adaptive meshes is not "
                                        "implemented yet."));
-                neighbor->get_dof_indices(neighbor_index);
-                change += flux * phi[neighbor_index[0]] *
-                          (int(face_no) == vertical[0] ? outflow_share[neighbor_index[0]] :
-                                                         1.);
+                const auto j = cell_dof(neighbor);
+                change += flux * phi[j] * (int(face_no) == vertical[0] ? outflow_share[j] : 1.);
               }
           }
         const double volume   = cell->measure();
-        next[index[0]]        = own - dt * change / volume;
+        next[i]               = own - dt * change / volume;
         report.courant_number = std::max(report.courant_number, dt * outflow / volume);
       });
     next.compress(VectorOperation::insert);
@@ -241,17 +230,16 @@ namespace dilatant
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          cell->get_dof_indices(index);
-          const double value   = next[index[0]];
+          const auto   i       = cell_dof(cell);
+          const double value   = next[i];
           const double bounded = std::min(std::max(value, 0.), max_solid_fraction);
           if (bounded != value)
             {
               ++report.limited_cells;
               report.limiter_volume += (bounded - value) * cell->measure();
-              next[index[0]] = bounded;
+              next[i] = bounded;
             }
-          report.max_change =
-            std::max(report.max_change, std::abs(bounded - phi[index[0]]));
+          report.max_change = std::max(report.max_change, std::abs(bounded - phi[i]));
         }
     next.compress(VectorOperation::insert);
     report.courant_number = Utilities::MPI::max(report.courant_number, comm);
@@ -271,22 +259,17 @@ namespace dilatant
   {
     TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(),
                                        dof_handler.get_communicator());
-    std::vector<types::global_dof_index> index(1), neighbor_index(1);
     for_each_cell_fluxes(
       dof_handler, flow_dofs, flow_solution,
       [&](const auto &cell, const std::vector<double> &fluxes) {
-        cell->get_dof_indices(index);
-        const double own    = q[index[0]];
+        const double own    = cell_value(q, cell);
         double       change = 0;
         for (const unsigned int face_no : cell->face_indices())
           if (fluxes[face_no] < 0)
             if (const auto neighbor = cell_across(cell, face_no);
                 neighbor.state() == IteratorState::valid)
-              {
-                neighbor->get_dof_indices(neighbor_index);
-                change += fluxes[face_no] * (q[neighbor_index[0]] - own);
-              }
-        next[index[0]] = own - dt * change / cell->measure();
+              change += fluxes[face_no] * (cell_value(q, neighbor) - own);
+        next[cell_dof(cell)] = own - dt * change / cell->measure();
       });
     next.compress(VectorOperation::insert);
     q = next;

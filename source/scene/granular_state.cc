@@ -1,7 +1,8 @@
+#include <dilatant/discretization/cell_field.h>
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/packing_surface.h>
 #include <dilatant/discretization/transport_system.h>
-#include <dilatant/discretization/vertical_neighbours.h>
+#include <dilatant/discretization/cell_neighbours.h>
 #include <dilatant/input_error.h>
 #include <dilatant/physics/strain_rate.h>
 #include <dilatant/scene/granular_state.h>
@@ -134,11 +135,7 @@ namespace dilatant
     TrilinosWrappers::MPI::Vector share;
     if (weight_cap)
       share.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
-    std::vector<types::global_dof_index> index(1);
-    const auto value = [&](const auto &cell) {
-      cell->get_dof_indices(index);
-      return std::max(double(phi[index[0]]), 0.);
-    };
+    const auto value = [&](const auto &cell) { return std::max(cell_value(phi, cell), 0.); };
     const Tensor<1, dim> unit_down = down / down.norm();
     surface_down = unit_down;
     for (const auto &cell : dofs.active_cell_iterators())
@@ -150,13 +147,13 @@ namespace dilatant
           // neighbour) keeps its own phi.
           const auto [phi_below, phi_above] =
             values_below_and_above(cell, unit_down, value);
-          cell->get_dof_indices(index);
-          packed[index[0]] =
+          const auto i = cell_dof(cell);
+          packed[i] =
             phi_below < 0 || phi_above < 0 ?
               phi_K :
               physics::packed_solid_fraction(phi_K, phi_below, phi_above);
           if (weight_cap)
-            share[index[0]] = phi_K <= 0     ? 1. :
+            share[i] = phi_K <= 0     ? 1. :
                               phi_above < 0 ? 0. :
                                               partial_cell_surface_share(phi_above, phi_K);
         }
@@ -217,12 +214,10 @@ namespace dilatant
       next_pl.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
     if (shear_induced_pressure)
       next_ss.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
-    std::vector<types::global_dof_index> index(1), neighbor_index(1);
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          cell->get_dof_indices(index);
-          const auto i = index[0];
+          const auto i = cell_dof(cell);
           values.reinit(dof_cell<dim>(cell, flow_dofs));
           values[solid].get_function_symmetric_gradients(flow, e);
           // Cell mean of |S| = sqrt(2 S:S), S the 3-D deviator.
@@ -309,9 +304,9 @@ namespace dilatant
                       if (const auto n = cell_across(cell, faces[k]);
                           n.state() == IteratorState::valid && !n->has_children())
                         {
-                          n->get_dof_indices(neighbor_index);
-                          pressures[k] = shear_pressure(neighbor_index[0]);
-                          fractions[k] = std::max(double(phi[neighbor_index[0]]), 0.);
+                          const auto j = cell_dof(n);
+                          pressures[k] = shear_pressure(j);
+                          fractions[k] = std::max(double(phi[j]), 0.);
                           const Point<dim> face = cell->face(faces[k])->center();
                           if (k == 0)
                             {
@@ -322,7 +317,7 @@ namespace dilatant
                             {
                               height_above = 2 * std::abs((face - n->center()) * surface_down);
                               if (upper_surface_share.size() != 0)
-                                share_above = upper_surface_share[neighbor_index[0]];
+                                share_above = upper_surface_share[j];
                             }
                         }
                   if (pressures[0] >= 0 && fractions[1] >= 0)
@@ -376,14 +371,10 @@ namespace dilatant
   {
     const auto   &dofs = transport.get_dof_handler();
     Vector<float> p_c(dofs.get_triangulation().n_active_cells());
-    std::vector<types::global_dof_index> index(1);
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          cell->get_dof_indices(index);
-          p_c[cell->active_cell_index()] =
-            physics::contact_pressure(law, transport.solid_fraction()[index[0]], plastic_fraction(index[0]));
-        }
+        p_c[cell->active_cell_index()] = physics::contact_pressure(
+          law, cell_value(transport.solid_fraction(), cell), plastic_fraction(cell_dof(cell)));
     return p_c;
   }
 

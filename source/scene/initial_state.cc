@@ -14,11 +14,12 @@ namespace dilatant
     {
       prm.declare_entry("Column solid fraction",
                         "0.61",
-                        Patterns::Double(0., 0.625),
+                        Patterns::Double(0., 1.),
                         "Solid volume fraction phi_0 of the granular column "
                         "at gate removal; the fluid above and beside it is "
-                        "clear (phi = 0). Must stay below random close "
-                        "packing, 0.625. Units: none (volume fraction).");
+                        "clear (phi = 0). Must stay below 'Granular "
+                        "rheology/Random close packing'. Units: none (volume "
+                        "fraction).");
       prm.declare_entry("Column profile",
                         "uniform",
                         Patterns::Selection("uniform|lithostatic"),
@@ -32,16 +33,18 @@ namespace dilatant
                         "reports the mean phi_o and the bed height h_o.");
       prm.declare_entry("Initial plastic solid fraction",
                         "0.609",
-                        Patterns::Double(0., 0.625),
+                        Patterns::Double(0., 1.),
                         "phi_pl,0 of the lithostatic column (the paper: "
-                        "0.609 dense, 0.54 loose Rondon columns). Units: "
+                        "0.609 dense, 0.54 loose Rondon columns); at most "
+                        "'Granular rheology/Random close packing'. Units: "
                         "none.");
       prm.declare_entry("Solid fraction function",
                         "",
                         Patterns::Anything(),
                         "If not empty: the initial solid fraction as a "
                         "function of x and y (m), replacing the column (its "
-                        "values must lie in [0, 0.625)). Units: none.");
+                        "values must lie in [0, 'Granular rheology/Random "
+                        "close packing'))). Units: none.");
     }
     prm.leave_subsection();
   }
@@ -55,10 +58,6 @@ namespace dilatant
     prm.enter_subsection("Initial state");
     {
       column_solid_fraction = prm.get_double("Column solid fraction");
-      require_entry(column_solid_fraction < 0.625,
-                    "Initial state/Column solid fraction",
-                    prm.get("Column solid fraction"),
-                    "it must be below random close packing, 0.625");
       profile                  = prm.get("Column profile");
       initial_plastic_fraction = prm.get_double("Initial plastic solid fraction");
       const std::string expression = prm.get("Solid fraction function");
@@ -93,8 +92,21 @@ namespace dilatant
 
   template <int dim>
   void
-  InitialState<dim>::check_range(const TankGeometry<dim> &geometry) const
+  InitialState<dim>::check_range(const TankGeometry<dim>         &geometry,
+                                 const physics::GranularRheology &law) const
   {
+    const double      rcp = law.random_close_packing;
+    const std::string below_rcp =
+      "below 'Granular rheology/Random close packing' (" + format_number(rcp) + ")";
+    require_entry(column_solid_fraction < rcp,
+                  "Initial state/Column solid fraction",
+                  format_number(column_solid_fraction),
+                  "it must be " + below_rcp);
+    require_entry(initial_plastic_fraction <= rcp,
+                  "Initial state/Initial plastic solid fraction",
+                  format_number(initial_plastic_fraction),
+                  "it must be at most 'Granular rheology/Random close packing' (" +
+                    format_number(rcp) + ")");
     if (!solid_fraction_function)
       return;
     // Sampled on a fine lattice of the tank (the mesh does not exist yet).
@@ -106,12 +118,13 @@ namespace dilatant
           point[0]         = geometry.tank_length * i / n;
           point[dim - 1]   = geometry.tank_height * j / n;
           const double phi = solid_fraction_function->value(point);
-          require_entry(phi >= 0 && phi < 0.625,
+          require_entry(phi >= 0 && phi < rcp,
                         "Initial state/Solid fraction function",
                         format_number(phi) + " at (" +
                           format_number(point[0]) + ", " +
                           format_number(point[dim - 1]) + ")",
-                        "values must lie in [0, 0.625)");
+                        "values must lie in [0, " + format_number(rcp) +
+                          "), 'Granular rheology/Random close packing'");
         }
   }
 

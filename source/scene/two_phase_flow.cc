@@ -1,4 +1,6 @@
+#include <dilatant/discretization/cell_field.h>
 #include <dilatant/discretization/dof_cell.h>
+#include <dilatant/discretization/cell_neighbours.h>
 #include <dilatant/discretization/flow_system.h>
 #include <dilatant/discretization/packing_surface.h>
 #include <dilatant/function_entry.h>
@@ -625,7 +627,6 @@ namespace dilatant
       {
         const auto &law = *state.rheology;
         Assert(state.granular != nullptr, ExcInternalError());
-        std::vector<types::global_dof_index> index(1);
         // phi, phi_pl, p_ss of a cell and phi_e, the solid fraction of its
         // packing (that of the packed part of a surface cell).
         struct Packing
@@ -633,8 +634,7 @@ namespace dilatant
           double phi, phi_pl, p_ss, phi_e;
         };
         const auto value = [&](const auto &some_cell) {
-          some_cell->get_dof_indices(index);
-          const auto   i   = index[0];
+          const auto   i   = cell_dof(some_cell);
           const double phi = std::max(double((*state.solid_fraction)[i]), 0.);
           return Packing{phi,
                          state.granular->plastic_fraction(i),
@@ -698,11 +698,9 @@ namespace dilatant
             for (const unsigned int f : phi_cell->face_indices())
               if (fluxes[f] < 0)
                 {
-                  double upwind = 0;
-                  if (!phi_cell->at_boundary(f))
-                    upwind = value(phi_cell->neighbor(f)).phi;
-                  else if (phi_cell->has_periodic_neighbor(f))
-                    upwind = value(phi_cell->periodic_neighbor(f)).phi;
+                  const auto   across = cell_across(phi_cell, f);
+                  const double upwind =
+                    across.state() == IteratorState::valid ? value(across).phi : 0.;
                   c.contact_faces[f].upwind_ratio = upwind / own.phi;
                 }
           }
@@ -793,11 +791,9 @@ namespace dilatant
         // centre differences hold), like s of the packed reading.
         const auto surface_share = [&](const unsigned int towards_packing) {
           const unsigned int beyond = towards_packing ^ 1; // the opposite face
-          double phi_beyond = 0;
-          if (!phi_cell->at_boundary(beyond))
-            phi_beyond = value(phi_cell->neighbor(beyond)).phi;
-          else if (phi_cell->has_periodic_neighbor(beyond))
-            phi_beyond = value(phi_cell->periodic_neighbor(beyond)).phi;
+          const auto   across     = cell_across(phi_cell, beyond);
+          const double phi_beyond =
+            across.state() == IteratorState::valid ? value(across).phi : 0.;
           return partial_cell_surface_share(phi_beyond, own.phi);
         };
         std::array<double, 3> share = {{0, 0, 0}};

@@ -56,10 +56,10 @@ namespace dilatant
     gate.parse_parameters(prm, geometry);
     time_step_control.parse_parameters(prm);
     field_output.parse_parameters(prm);
-    initial_state.check_range(geometry);
     boundary_conditions.parse_parameters(prm, geometry.outlet_wall);
     two_phase_flow.parse_parameters(prm);
     rheology.parse_parameters(prm);
+    initial_state.check_range(geometry, rheology.law);
     initial_state.prepare(geometry,
                           rheology.law,
                           (two_phase_flow.solid_density - two_phase_flow.fluid_density) *

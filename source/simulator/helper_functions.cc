@@ -1,3 +1,4 @@
+#include <dilatant/discretization/cell_field.h>
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/input_error.h>
 #include <dilatant/simulator/simulator.h>
@@ -28,17 +29,15 @@ namespace dilatant
                                             Point<dim>()));
     FEValues<dim> flow_values(flow_system.get_fe(), centre, update_values);
     std::vector<Vector<double>> value(1, Vector<double>(2 * dim + 1));
-    std::vector<std::vector<double>>     cells;
-    std::vector<types::global_dof_index> index(1);
+    std::vector<std::vector<double>> cells;
     for (const auto &cell :
          transport_system.get_dof_handler().active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          cell->get_dof_indices(index);
           flow_values.reinit(dof_cell<dim>(cell, flow_system.get_dof_handler()));
           flow_values.get_function_values(flow, value);
           std::vector<double> row = {cell->center()[dim - 1],
-                                     transport_system.solid_fraction()[index[0]]};
+                                     cell_value(transport_system.solid_fraction(), cell)};
           for (unsigned int c = 0; c < 2 * dim; ++c)
             row.push_back(value[0][c]);
           cells.push_back(row);
@@ -86,15 +85,10 @@ namespace dilatant
   double
   Simulator<dim>::solid_volume_beyond(const double x, const bool beyond) const
   {
-    double                               volume = 0;
-    std::vector<types::global_dof_index> index(1);
-    for (const auto &cell :
-         transport_system.get_dof_handler().active_cell_iterators())
+    double volume = 0;
+    for (const auto &cell : transport_system.get_dof_handler().active_cell_iterators())
       if (cell->is_locally_owned() && (cell->center()[0] > x) == beyond)
-        {
-          cell->get_dof_indices(index);
-          volume += transport_system.solid_fraction()[index[0]] * cell->measure();
-        }
+        volume += cell_value(transport_system.solid_fraction(), cell) * cell->measure();
     return Utilities::MPI::sum(volume, comm);
   }
 

@@ -76,7 +76,7 @@ main(int argc, char **argv)
                      validate_only);
       check_rejected("value out of range",
                      "out_of_range.prm",
-                     "subsection Initial state\n  set Column solid fraction = 0.7\nend\n",
+                     "subsection Time stepping\n  set Maximum Courant number = 1.5\nend\n",
                      validate_only);
       check_rejected("value not in a selection",
                      "not_in_selection.prm",

@@ -51,9 +51,12 @@ namespace dilatant
       return column;
     }
 
-    /** Throws InputError if the function leaves [0, 0.625) in the tank. */
+    /**
+     * Throws InputError unless phi_0 and the solid fraction function in the
+     * tank lie in [0, phi_rcp) and phi_pl,0 is at most phi_rcp (@p law).
+     */
     void
-    check_range(const TankGeometry<dim> &geometry) const;
+    check_range(const TankGeometry<dim> &geometry, const physics::GranularRheology &law) const;
 
     /** Solid volume fraction: phi_0 times the column indicator. */
     double

@@ -1,5 +1,5 @@
-#ifndef dilatant_discretization_vertical_neighbours_h
-#define dilatant_discretization_vertical_neighbours_h
+#ifndef dilatant_discretization_cell_neighbours_h
+#define dilatant_discretization_cell_neighbours_h
 
 #include <deal.II/base/tensor.h>
 #include <deal.II/grid/tria_iterator_base.h>
