@@ -43,7 +43,7 @@ namespace dilatant
     {
       settling_time            = prm.get_double("Settling time");
       const std::string entry  = prm.get("Position");
-      const std::string allowed = "'column face' or a position x in (0, " +
+      const std::string allowed = "it must be 'column face' or a position x in (0, " +
                                   format_number(geometry.tank_length) + ") m";
       if (entry == "column face")
         position = geometry.column_length;

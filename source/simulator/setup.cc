@@ -154,7 +154,7 @@ namespace dilatant
   {
     const bool contact_pressure = two_phase_flow.uses_contact_pressure();
     postprocessors.push_back(std::make_unique<FlowStatistics<dim>>(
-      two_phase_flow.frictional_viscosity && two_phase_flow.newton ? "Newton" : "Picard",
+      two_phase_flow.nonlinear_scheme(),
       two_phase_flow.iterated_coupling));
     if (two_phase_flow.transport)
       postprocessors.push_back(std::make_unique<TransportStatistics<dim>>(contact_pressure));

@@ -41,8 +41,7 @@ namespace dilatant
       flow_system.assemble(*coefficients, block_preconditioner);
     };
     typename FlowNonlinearSolver<dim>::Problem problem;
-    problem.scheme =
-      two_phase_flow.frictional_viscosity && two_phase_flow.newton ? "Newton" : "Picard";
+    problem.scheme         = two_phase_flow.nonlinear_scheme();
     problem.nonlinear = two_phase_flow.is_nonlinear();
     // The restart is for the plastic law (a frictional viscosity).
     problem.damped_restart = two_phase_flow.frictional_viscosity;

@@ -14,7 +14,7 @@ namespace dilatant
   StepSizeLimit
   SolidCourantLimit<dim>::limit(const StepStart<dim> &start) const
   {
-    return {max_courant_number *
+    return {this->bound *
               start.transport_system.stable_step_size(start.flow_system.get_dof_handler(),
                                                       start.flow),
             "Courant number"};
@@ -28,7 +28,7 @@ namespace dilatant
   {
     const FlowSpeeds speeds  = max_speeds(start.flow_system.get_dof_handler(), start.flow);
     const double     fastest = std::max(speeds.fluid, speeds.relative);
-    return {fastest > 0 ? max_courant_number * start.smallest_cell / fastest : unlimited,
+    return {fastest > 0 ? this->bound * start.smallest_cell / fastest : unlimited,
             "fluid Courant number"};
   }
 
@@ -40,7 +40,7 @@ namespace dilatant
   {
     const double rate_change = start.last_transport.max_change;
     return {start.previous_step_size > 0 && rate_change > 0 ?
-              max_change * start.previous_step_size / rate_change :
+              this->bound * start.previous_step_size / rate_change :
               unlimited,
             "change of phi"};
   }
@@ -52,7 +52,7 @@ namespace dilatant
   DilatancyLimit<dim>::limit(const StepStart<dim> &start) const
   {
     const double rate = start.last_sources.max_plastic_rate;
-    return {rate > 0 ? max_relative_change / rate : unlimited, "dilatancy"};
+    return {rate > 0 ? this->bound / rate : unlimited, "dilatancy"};
   }
 
 
@@ -61,7 +61,7 @@ namespace dilatant
   StepSizeLimit
   GrowthLimit<dim>::limit(const StepStart<dim> &start) const
   {
-    return {start.previous_step_size > 0 ? max_growth * start.previous_step_size : unlimited,
+    return {start.previous_step_size > 0 ? this->bound * start.previous_step_size : unlimited,
             "growth"};
   }
 

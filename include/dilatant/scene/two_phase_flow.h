@@ -134,6 +134,14 @@ namespace dilatant
     /** Newton (not Picard) linearisation of the frictional viscosity. */
     bool newton = true;
 
+    /** How the nonlinear iterations are named in the log: "Newton" where
+     *  the frictional viscosity is linearised by Newton, else "Picard". */
+    std::string
+    nonlinear_scheme() const
+    {
+      return frictional_viscosity && newton ? "Newton" : "Picard";
+    }
+
     /**
      * 'Coupling scheme': whether a step repeats flow and transport until
      * phi and phi_pl at its end change between two passes by at most

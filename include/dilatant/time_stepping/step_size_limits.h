@@ -38,95 +38,80 @@ namespace dilatant
   };
 
   /**
-   * One limit of the step size. Each returns the largest step it allows
-   * (infinity where it sets none) with its reason.
+   * One limit of the step size, set by one entry of 'Time stepping' (its
+   * bound). Each returns the largest step it allows (infinity where it sets
+   * none) with its reason.
    */
   template <int dim>
   class StepSizeLimiter
   {
   public:
+    explicit StepSizeLimiter(const double bound)
+      : bound(bound)
+    {}
+
     virtual ~StepSizeLimiter() = default;
 
     virtual StepSizeLimit
     limit(const StepStart<dim> &start) const = 0;
+
+  protected:
+    const double bound;
   };
 
-  /** The solid crosses at most a fraction of a cell per step (upwind transport). */
+  /** The solid crosses at most a fraction (bound: 'Maximum Courant number')
+   *  of a cell per step (upwind transport). */
   template <int dim>
   class SolidCourantLimit : public StepSizeLimiter<dim>
   {
   public:
-    explicit SolidCourantLimit(const double max_courant_number)
-      : max_courant_number(max_courant_number)
-    {}
+    using StepSizeLimiter<dim>::StepSizeLimiter;
     StepSizeLimit
     limit(const StepStart<dim> &start) const override;
-
-  private:
-    const double max_courant_number;
   };
 
-  /**
-   * The fluid and the relative velocity cross at most a fraction of the
-   * smallest cell per step, at the largest nodal speeds of u^n.
-   */
+  /** The fluid and the relative velocity cross at most a fraction (bound:
+   *  'Maximum Courant number') of the smallest cell per step, at the largest
+   *  nodal speeds of u^n. */
   template <int dim>
   class FluidCourantLimit : public StepSizeLimiter<dim>
   {
   public:
-    explicit FluidCourantLimit(const double max_courant_number)
-      : max_courant_number(max_courant_number)
-    {}
+    using StepSizeLimiter<dim>::StepSizeLimiter;
     StepSizeLimit
     limit(const StepStart<dim> &start) const override;
-
-  private:
-    const double max_courant_number;
   };
 
-  /** phi of a cell changes by at most a given amount at the last step's rate. */
+  /** phi of a cell changes by at most the bound ('Maximum solid fraction
+   *  change') at the last step's rate. */
   template <int dim>
   class SolidFractionChangeLimit : public StepSizeLimiter<dim>
   {
   public:
-    explicit SolidFractionChangeLimit(const double max_change)
-      : max_change(max_change)
-    {}
+    using StepSizeLimiter<dim>::StepSizeLimiter;
     StepSizeLimit
     limit(const StepStart<dim> &start) const override;
-
-  private:
-    const double max_change;
   };
 
-  /** phi_pl changes by at most a fraction of itself at the last step's rate. */
+  /** phi_pl changes by at most the bound ('Maximum plastic fraction
+   *  change') times itself at the last step's rate. */
   template <int dim>
   class DilatancyLimit : public StepSizeLimiter<dim>
   {
   public:
-    explicit DilatancyLimit(const double max_relative_change)
-      : max_relative_change(max_relative_change)
-    {}
+    using StepSizeLimiter<dim>::StepSizeLimiter;
     StepSizeLimit
     limit(const StepStart<dim> &start) const override;
-
-  private:
-    const double max_relative_change;
   };
 
-  /** A step is at most a factor larger than the last one. */
+  /** A step is at most the bound ('Maximum step growth') times the last one. */
   template <int dim>
   class GrowthLimit : public StepSizeLimiter<dim>
   {
   public:
-    explicit GrowthLimit(const double max_growth)
-      : max_growth(max_growth)
-    {}
+    using StepSizeLimiter<dim>::StepSizeLimiter;
     StepSizeLimit
     limit(const StepStart<dim> &start) const override;
-
-  private:
-    const double max_growth;
   };
 
   /**

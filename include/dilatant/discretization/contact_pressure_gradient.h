@@ -1,0 +1,109 @@
+#ifndef dilatant_discretization_contact_pressure_gradient_h
+#define dilatant_discretization_contact_pressure_gradient_h
+
+#include <dilatant/discretization/flow_coefficients.h>
+#include <dilatant/physics/granular_rheology.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <functional>
+#include <vector>
+
+namespace dilatant
+{
+  /**
+   * phi, phi_pl and p_ss of a cell, and phi_e, the solid fraction of its
+   * packing (that of the packed part of a surface cell).
+   */
+  struct CellPacking
+  {
+    double phi, phi_pl, p_ss, phi_e;
+  };
+
+  /**
+   * The solid pressure of a cell as the flow system takes it (contact
+   * pressure implicit in the step): its start value p_c(phi^n, phi_pl) +
+   * p_ss, its bulk viscosity dt phi dp_c/dphi, and the weights of its
+   * reconstructed gradient: per axis the mean of the differences to the
+   * face neighbours over their centre distance; towards a neighbour without
+   * solid pressure the difference is taken over the distance to the shared
+   * face, the surface of the packing; wall faces are left out. With 'linear
+   * profile' a neighbour with little pressure holds the surface inside it,
+   * and a cell with little pressure next to a packing takes that packing's
+   * gradient (packing_surface.h). The cells must be rectangles with one
+   * neighbour per face (the tank meshes are).
+   */
+  template <int dim>
+  class ContactPressureGradient
+  {
+  public:
+    /** What the reconstruction reads. */
+    struct Inputs
+    {
+      const physics::GranularRheology *law = nullptr;
+      /** The packing of a cell of the phi DoF handler. */
+      std::function<CellPacking(const typename dealii::DoFHandler<dim>::cell_iterator &)>
+        packing;
+      /** The flow DoFs, the current iterate and, in coupling passes after
+       *  the first, the flow of the previous pass (ghosted; else nullptr). */
+      const dealii::DoFHandler<dim>               *flow_dofs     = nullptr;
+      const dealii::TrilinosWrappers::MPI::Vector *iterate       = nullptr;
+      const dealii::TrilinosWrappers::MPI::Vector *previous_pass = nullptr;
+      /** 'Two-phase flow/Surface cell pressure gradient = linear profile'. */
+      bool linear_surface_gradient = false;
+    };
+
+    explicit ContactPressureGradient(const Inputs &inputs);
+
+    /**
+     * Set the contact fields of @p c (start pressure, bulk viscosity, the
+     * faces' weights) for @p phi_cell, a cell of the phi DoF handler, in a
+     * step of size @p step_size.
+     */
+    void
+    reconstruct(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
+                const double                                                  step_size,
+                FlowCoefficients<dim>                                        &c);
+
+    /** Of the last cell: p_s inside its packing minus its p_s (0 except in
+     *  a partly filled surface cell), which the viscous number reads. */
+    double
+    packing_pressure_excess() const
+    {
+      return excess;
+    }
+
+    /** Of the last cell: whether its contact faces carry upwind ratios;
+     *  then iterate_fluxes() are the iterate's face fluxes int_f u_s . n. */
+    bool
+    upwind_weighted() const
+    {
+      return upwind;
+    }
+
+    const std::vector<double> &
+    iterate_fluxes() const
+    {
+      return fluxes;
+    }
+
+  private:
+    /** int_f u_s . n over each face f of the cell, u_s of @p flow_vector. */
+    void
+    face_fluxes(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
+                const dealii::TrilinosWrappers::MPI::Vector                  &flow_vector,
+                std::vector<double>                                          &fluxes);
+
+    const Inputs                        inputs;
+    dealii::FEValues<dim>               flow_values_gradients;
+    dealii::FEFaceValues<dim>           flow_face_values;
+    std::vector<dealii::Tensor<1, dim>> face_u_s;
+    std::vector<double>                 divergence, fluxes, previous_fluxes;
+    bool                                upwind = false;
+    double                              excess = 0;
+  };
+} // namespace dilatant
+
+#endif
