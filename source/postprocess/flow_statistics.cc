@@ -1,5 +1,5 @@
 #include <dilatant/discretization/flow_speeds.h>
-#include <dilatant/postprocess/postprocessors.h>
+#include <dilatant/postprocess/flow_statistics.h>
 
 #include <iomanip>
 

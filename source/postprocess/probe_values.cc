@@ -1,4 +1,4 @@
-#include <dilatant/postprocess/postprocessors.h>
+#include <dilatant/postprocess/probe_values.h>
 
 #include <iomanip>
 

@@ -1,4 +1,4 @@
-#include <dilatant/postprocess/postprocessors.h>
+#include <dilatant/postprocess/reference_error_statistics.h>
 
 #include <iomanip>
 

@@ -1,4 +1,4 @@
-#include <dilatant/postprocess/postprocessors.h>
+#include <dilatant/postprocess/transport_statistics.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -1,5 +1,4 @@
 #include <dilatant/output/output_directory.h>
-#include <dilatant/postprocess/postprocessors.h>
 #include <dilatant/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -147,26 +146,6 @@ namespace dilatant
   }
 
 
-
-  template <int dim>
-  void
-  Simulator<dim>::create_postprocessors()
-  {
-    const bool contact_pressure = two_phase_flow.uses_contact_pressure();
-    postprocessors.push_back(std::make_unique<FlowStatistics<dim>>(
-      two_phase_flow.nonlinear_scheme(),
-      two_phase_flow.iterated_coupling));
-    if (two_phase_flow.transport)
-      postprocessors.push_back(std::make_unique<TransportStatistics<dim>>(contact_pressure));
-    if (!probes.pressure_probes().points.empty() || !probes.velocity_probes().points.empty())
-      postprocessors.push_back(std::make_unique<ProbeValues<dim>>(probes));
-    if (granular.dilatancy || granular.shear_induced_pressure || contact_pressure)
-      postprocessors.push_back(std::make_unique<GranularStatistics<dim>>(
-        initial_state.initial_plastic_fraction, contact_pressure));
-    if (reference_solution.enabled())
-      postprocessors.push_back(
-        std::make_unique<ReferenceErrorStatistics<dim>>(reference_solution));
-  }
 
   template class Simulator<2>;
 } // namespace dilatant

@@ -1,20 +1,48 @@
 #ifndef dilatant_postprocess_postprocessor_h
 #define dilatant_postprocess_postprocessor_h
 
+#include <dilatant/discretization/flow_nonlinear_solver.h>
 #include <dilatant/discretization/flow_system.h>
 #include <dilatant/discretization/transport_system.h>
 #include <dilatant/output/statistics.h>
 #include <dilatant/physics/granular_rheology.h>
 #include <dilatant/scene/granular_state.h>
-#include <dilatant/simulator/flow_step_report.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace dilatant
 {
+  template <int dim>
+  class TwoPhaseFlow;
+  template <int dim>
+  class Probes;
+  template <int dim>
+  class ReferenceSolution;
+
+  /** What the flow solves of one time step did, over its coupling passes. */
+  struct FlowStepReport : NonlinearSolveReport
+  {
+    /** Whether the step solved the flow (not at t = 0 with inertia). */
+    bool solved = false;
+    /** Flow and transport passes of the step, and the last change. */
+    unsigned int coupling_passes = 1;
+    double       coupling_change = 0;
+
+    /** Add the iterations of a further coupling pass. */
+    void
+    add_pass(const NonlinearSolveReport &pass)
+    {
+      nonlinear_iterations += pass.nonlinear_iterations;
+      linear_iterations += pass.linear_iterations;
+      factorizations += pass.factorizations;
+      restarted = restarted || pass.restarted;
+    }
+  };
   /** The state after a recorded step, and what the step did. */
   template <int dim>
   struct StepRecord
@@ -57,6 +85,19 @@ namespace dilatant
             Statistics                 &statistics,
             dealii::ConditionalOStream &log) = 0;
   };
+  /**
+   * The postprocessors a scene needs, in the order of the log: the flow
+   * solve always; the transport with 'Transport solid fraction'; the
+   * probes where points are listed; the packing with dilatancy, p_ss or the
+   * contact pressure; the reference errors with a 'Reference solution'.
+   */
+  template <int dim>
+  std::vector<std::unique_ptr<Postprocessor<dim>>>
+  create_postprocessors(const TwoPhaseFlow<dim>       &flow,
+                        const GranularState<dim>      &granular,
+                        const Probes<dim>             &probes,
+                        const ReferenceSolution<dim>  &reference,
+                        const double                   initial_plastic_fraction);
 } // namespace dilatant
 
 #endif

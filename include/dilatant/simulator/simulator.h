@@ -18,7 +18,6 @@
 #include <dilatant/scene/initial_state.h>
 #include <dilatant/scene/rheology.h>
 #include <dilatant/scene/two_phase_flow.h>
-#include <dilatant/simulator/flow_step_report.h>
 #include <dilatant/time_stepping/step_size_limits.h>
 #include <dilatant/time_stepping/time_step_control.h>
 
@@ -41,10 +40,10 @@ namespace dilatant
    * creates the output directory, writes the expanded parameters into it,
    * builds the mesh and the fields and steps through time.
    *
-   * The work is split by concern over source/simulator/: core.cc (entries,
+   * The work is split by concern over source/simulator/: simulator.cc (entries,
    * the time loop, step cuts, the gate's release, recording a step),
    * setup.cc (run files, mesh and fields, what the scene's steps are
-   * limited and postprocessed by), solver_schemes.cc (the flow solve of a
+   * limited by), solver_schemes.cc (the flow solve of a
    * step, the transport, the coupling passes), helper_functions.cc (field
    * output and derived quantities).
    */
@@ -82,13 +81,11 @@ namespace dilatant
     setup_mesh_and_fields();
     void
     print_mesh_summary();
-    /** The step-size limits and the postprocessors the scene needs. */
+    /** The step-size limits the scene needs. */
     void
     create_step_size_limits();
-    void
-    create_postprocessors();
 
-    // core.cc
+    // simulator.cc
     /** The step from @p time: the nominal step cut by the limits. */
     StepSizeLimit
     choose_step_size(const double time, const double previous_step_size) const;

@@ -94,7 +94,11 @@ namespace dilatant
                         format_number(geometry.tank_length) + "] x [0, " +
                         format_number(geometry.tank_height) + "] m");
     create_step_size_limits();
-    create_postprocessors();
+    postprocessors = create_postprocessors(two_phase_flow,
+                                           granular,
+                                           probes,
+                                           reference_solution,
+                                           initial_state.initial_plastic_fraction);
 
     std::ostringstream prm_text, json_text;
     prm.print_parameters(prm_text, ParameterHandler::PRM);
