@@ -2,6 +2,7 @@
 #include <dilatant/input_error.h>
 
 #include <cmath>
+#include <optional>
 
 namespace dilatant
 {
@@ -155,12 +156,16 @@ namespace dilatant
         const bool damped = damping < 1 && residual > damped_residual;
         if (damped)
           last_iterate = iterate;
+        std::optional<TimerOutput::Scope> scope;
+        if (problem.timer != nullptr)
+          scope.emplace(*problem.timer, "flow linear solves");
         const SolverReport solve = linear_solver.solve(
           A,
           iterate,
           b,
           block_preconditioner ? &system.get_block_preconditioner() : nullptr,
           constant_modes);
+        scope.reset();
         if (damped)
           iterate.sadd(damping, 1 - damping, last_iterate);
         constraints.distribute(iterate);

@@ -1,4 +1,5 @@
 #include <dilatant/postprocess/postprocessor.h>
+#include <dilatant/postprocess/deposit_statistics.h>
 #include <dilatant/postprocess/flow_statistics.h>
 #include <dilatant/postprocess/granular_statistics.h>
 #include <dilatant/postprocess/probe_values.h>
@@ -14,7 +15,8 @@ namespace dilatant
                         const GranularState<dim>     &granular,
                         const Probes<dim>            &probes,
                         const ReferenceSolution<dim> &reference,
-                        const double                  initial_plastic_fraction)
+                        const double                  initial_plastic_fraction,
+                        const DepositSettings        &deposit)
   {
     std::vector<std::unique_ptr<Postprocessor<dim>>> postprocessors;
     const bool contact_pressure = flow.uses_contact_pressure();
@@ -29,6 +31,8 @@ namespace dilatant
         std::make_unique<GranularStatistics<dim>>(initial_plastic_fraction, contact_pressure));
     if (reference.enabled())
       postprocessors.push_back(std::make_unique<ReferenceErrorStatistics<dim>>(reference));
+    if (deposit.report_front && flow.transport)
+      postprocessors.push_back(std::make_unique<DepositStatistics<dim>>(deposit));
     return postprocessors;
   }
 
@@ -37,5 +41,6 @@ namespace dilatant
                         const GranularState<2> &,
                         const Probes<2> &,
                         const ReferenceSolution<2> &,
-                        const double);
+                        const double,
+                        const DepositSettings &);
 } // namespace dilatant

@@ -93,7 +93,7 @@ namespace dilatant
                         "'Granular rheology'.");
       prm.declare_entry("Nonlinear scheme",
                         "Newton",
-                        Patterns::Selection("Picard|Newton"),
+                        Patterns::Selection("Picard|Newton|lagged"),
                         "How the frictional viscosity of 'Solid viscosity "
                         "model = granular rheology' is linearised in the "
                         "nonlinear iterations of a step: 'Picard' freezes "
@@ -102,7 +102,13 @@ namespace dilatant
                         "hundreds of iterations); 'Newton' adds its "
                         "derivatives with respect to |S| and to the "
                         "end-of-step solid pressure (drag and convection "
-                        "stay Picard). The convergence test is the same.");
+                        "stay Picard); 'lagged' takes it from the solution "
+                        "and the solid pressure at the start of the step, "
+                        "and drag and convection from its velocities: one "
+                        "linear solve per step, as in SedFoam; from rest "
+                        "|S| grows by about the ratio of shear stress to "
+                        "yield stress per step. Picard and Newton iterate "
+                        "to the same convergence test.");
       prm.declare_entry("Coupling scheme",
                         "single pass",
                         Patterns::Selection("single pass|iterated"),
@@ -305,7 +311,12 @@ namespace dilatant
         prm.get("Surface cell pressure gradient") == "linear profile";
       frictional_viscosity =
         prm.get("Solid viscosity model") == "granular rheology";
-      newton = prm.get("Nonlinear scheme") == "Newton";
+      {
+        const std::string scheme = prm.get("Nonlinear scheme");
+        viscosity_scheme         = scheme == "Newton" ? ViscosityScheme::newton :
+                                   scheme == "Picard" ? ViscosityScheme::picard :
+                                                        ViscosityScheme::lagged;
+      }
       require_entry(!frictional_viscosity || uses_contact_pressure(),
                     "Two-phase flow/Solid viscosity model",
                     prm.get("Solid viscosity model"),
@@ -386,6 +397,10 @@ namespace dilatant
   bool
   TwoPhaseFlow<dim>::is_nonlinear() const
   {
+    // Lagged coefficients depend on the iterate only through the upwind
+    // ratios of the contact pressure in coupling passes after the first.
+    if (lagged_viscosity())
+      return iterated_coupling;
     return drag.beta > 0 || convection || frictional_viscosity;
   }
 

@@ -79,8 +79,11 @@ namespace dilatant
         const auto flow_cell = dof_cell<dim>(cell, *state.flow_dofs);
         flow_values.reinit(flow_cell);
         const FEValuesExtractors::Vector solid(0), fluid(dim);
-        flow_values[solid].get_function_values(*state.iterate, u_s);
-        flow_values[fluid].get_function_values(*state.iterate, u_f);
+        // Lagged: drag and convection too from the start of the step, so
+        // that a step is one linear solve.
+        const auto &velocities = flow.lagged_viscosity() ? *state.old : *state.iterate;
+        flow_values[solid].get_function_values(velocities, u_s);
+        flow_values[fluid].get_function_values(velocities, u_f);
         const bool inertia = flow.inertia != Inertia::off;
         if (inertia)
           {
@@ -96,24 +99,28 @@ namespace dilatant
         const Tensor<1, dim> down = flow.gravity_vector();
 
         c.advection = flow.convection;
-        const bool newton = flow.frictional_viscosity && flow.newton;
+        const bool newton = flow.newton();
         c.viscosity_tangent = newton;
         c.contact   = flow.uses_contact_pressure();
         if (c.contact)
           contact->reconstruct(phi_cell, state.step_size, c);
         // The frictional viscosity: |S| of the iterate, p_s = p_c at the end
-        // of the step as the iterate compacts the cell.
+        // of the step as the iterate compacts the cell; lagged: |S| and p_s
+        // at the start of the step.
         double solid_pressure = 0, packing_pressure = 0;
         if (flow.frictional_viscosity)
           {
+            const bool lagged = flow.lagged_viscosity();
             flow_values_gradients.reinit(flow_cell);
             flow_values_gradients[solid].get_function_symmetric_gradients(
-              *state.iterate, strain_rate);
+              lagged ? *state.old : *state.iterate, strain_rate);
             // The iterate's compaction rate: its cell-mean divergence, or
             // with upwind ratios (passes after the first) its weighted face
             // fluxes, computed with the ratios.
             double compaction = 0;
-            if (c.contact && contact->upwind_weighted())
+            if (lagged)
+              ;
+            else if (c.contact && contact->upwind_weighted())
               {
                 const std::vector<double> &fluxes = contact->iterate_fluxes();
                 for (const unsigned int f : phi_cell->face_indices())

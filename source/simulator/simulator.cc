@@ -1,4 +1,5 @@
 #include <dilatant/input_error.h>
+#include <dilatant/postprocess/deposit_statistics.h>
 #include <dilatant/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -24,6 +25,17 @@ namespace dilatant
                       "statistics table, and the field output (fields.pvd "
                       "and fields/). Created with its parents if missing; "
                       "relative paths are relative to the working directory.");
+    prm.declare_entry("Report wall time",
+                      "true",
+                      Patterns::Bool(),
+                      "Whether the log shows after every step the progress "
+                      "(simulated time, percent of the end time, wall time "
+                      "so far and an estimate of the time left, from the "
+                      "mean rate so far) and at the end of the run the wall "
+                      "time of each phase (flow assembly, flow linear "
+                      "solves, transport, output and statistics; deal.II's "
+                      "TimerOutput, the largest over the ranks). Test scenes "
+                      "switch it off: wall times differ from run to run.");
     TankGeometry<dim>::declare_parameters(prm);
     MeshRefinement::declare_parameters(prm);
     InitialState<dim>::declare_parameters(prm);
@@ -38,6 +50,7 @@ namespace dilatant
     ReferenceSolution<dim>::declare_parameters(prm);
     Probes<dim>::declare_parameters(prm);
     GranularState<dim>::declare_parameters(prm);
+    DepositStatistics<dim>::declare_parameters(prm);
   }
 
 
@@ -46,11 +59,15 @@ namespace dilatant
   Simulator<dim>::Simulator(ParameterHandler &prm, const MPI_Comm comm, std::ostream &out)
     : comm(comm)
     , log(out, Utilities::MPI::this_mpi_process(comm) == 0)
+    // Without a communicator: its destructor must not synchronise while a
+    // failed run unwinds; the summary gathers over comm explicitly.
+    , timer(log, TimerOutput::never, TimerOutput::wall_times)
     , triangulation(comm)
     , flow_system(triangulation)
     , transport_system(triangulation)
   {
     output_directory = prm.get("Output directory");
+    report_wall_time = prm.get_bool("Report wall time");
     geometry.parse_parameters(prm);
     mesh_refinement.parse_parameters(prm);
     initial_state.parse_parameters(prm);
@@ -93,12 +110,18 @@ namespace dilatant
                       "every point must lie in the tank [0, " +
                         format_number(geometry.tank_length) + "] x [0, " +
                         format_number(geometry.tank_height) + "] m");
+    const DepositSettings deposit = DepositStatistics<dim>::parse_parameters(prm);
+    require_entry(!deposit.report_front || two_phase_flow.transport,
+                  "Deposit/Report front",
+                  "true",
+                  "the deposit needs 'Two-phase flow/Transport solid fraction = true'");
     create_step_size_limits();
     postprocessors = create_postprocessors(two_phase_flow,
                                            granular,
                                            probes,
                                            reference_solution,
-                                           initial_state.initial_plastic_fraction);
+                                           initial_state.initial_plastic_fraction,
+                                           deposit);
 
     std::ostringstream prm_text, json_text;
     prm.print_parameters(prm_text, ParameterHandler::PRM);
@@ -113,6 +136,7 @@ namespace dilatant
   void
   Simulator<dim>::run()
   {
+    wall_clock.restart();
     write_run_files();
     setup_mesh_and_fields();
     print_mesh_summary();
@@ -155,6 +179,8 @@ namespace dilatant
     write_solid_fraction_rows(output_directory + "/solid_fraction_rows.txt", time);
     log << "Run finished at t = " << time << " s after " << step << " steps; output in '"
         << output_directory << "'." << std::endl;
+    if (report_wall_time)
+      timer.print_wall_time_statistics(comm);
   }
 
 
@@ -229,6 +255,7 @@ namespace dilatant
                               const double          step_size,
                               const FlowStepReport &flow)
   {
+    TimerOutput::Scope                  scope(timer, "output and statistics");
     const TrilinosWrappers::MPI::Vector shown = shown_flow(flow_solution);
     std::string                         fields_file = "-";
     if (field_output.due(time, time_step_control.finished(time)))
@@ -280,6 +307,26 @@ namespace dilatant
     statistics.add("Field output file", fields_file);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       statistics.write(output_directory + "/statistics");
+    if (report_wall_time && step > 0)
+      report_progress(time);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::report_progress(const double time) const
+  {
+    const double start   = gate.start_time();
+    const double end     = time_step_control.end_time;
+    const double done    = (time - start) / std::max(end - start, 1e-300);
+    const double elapsed = Utilities::MPI::max(wall_clock.wall_time(), comm);
+    std::ostringstream line;
+    line << std::setprecision(4) << "      progress: t = " << time << " s of " << end << " s ("
+         << std::fixed << std::setprecision(1) << 100 * done << " %), wall " << elapsed
+         << " s, about "
+         << (done > 0 ? elapsed * (1 - done) / done : 0.) << " s left";
+    log << line.str() << std::endl;
   }
 
   template class Simulator<2>;

@@ -36,6 +36,7 @@ namespace dilatant
 
     const bool block_preconditioner = flow_solver.needs_block_preconditioner();
     const auto assemble = [&](const TrilinosWrappers::MPI::Vector &ghosted_iterate) {
+      TimerOutput::Scope scope(timer, "flow assembly");
       state.iterate           = &ghosted_iterate;
       const auto coefficients = two_phase_flow.coefficients(state);
       flow_system.assemble(*coefficients, block_preconditioner);
@@ -46,6 +47,7 @@ namespace dilatant
     // The restart is for the plastic law (a frictional viscosity).
     problem.damped_restart = two_phase_flow.frictional_viscosity;
     problem.time           = time;
+    problem.timer          = &timer;
 
     // The first iterate is the last solution with the new boundary values.
     TrilinosWrappers::MPI::Vector iterate = flow_solution;
@@ -137,6 +139,7 @@ namespace dilatant
   Simulator<dim>::transport_step(const TrilinosWrappers::MPI::Vector &new_flow,
                                  const double                         step_size)
   {
+    TimerOutput::Scope     scope(timer, "transport");
     const DoFHandler<dim> &flow_dofs = flow_system.get_dof_handler();
     transport =
       transport_system.advance(flow_dofs, new_flow, step_size, rheology.law.random_close_packing);

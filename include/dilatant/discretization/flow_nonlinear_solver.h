@@ -5,6 +5,7 @@
 #include <dilatant/discretization/flow_system.h>
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <functional>
@@ -57,6 +58,8 @@ namespace dilatant
       bool damped_restart = false;
       /** The time the step ends at (s), for messages. */
       double time = 0;
+      /** If set, times the linear solves ("flow linear solves"). */
+      dealii::TimerOutput *timer = nullptr;
     };
 
     /**

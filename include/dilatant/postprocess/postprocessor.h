@@ -23,6 +23,7 @@ namespace dilatant
   class Probes;
   template <int dim>
   class ReferenceSolution;
+  struct DepositSettings;
 
   /** What the flow solves of one time step did, over its coupling passes. */
   struct FlowStepReport : NonlinearSolveReport
@@ -89,7 +90,9 @@ namespace dilatant
    * The postprocessors a scene needs, in the order of the log: the flow
    * solve always; the transport with 'Transport solid fraction'; the
    * probes where points are listed; the packing with dilatancy, p_ss or the
-   * contact pressure; the reference errors with a 'Reference solution'.
+   * contact pressure; the reference errors with a 'Reference solution';
+   * the deposit front with 'Deposit/Report front' (@p deposit: its
+   * settings).
    */
   template <int dim>
   std::vector<std::unique_ptr<Postprocessor<dim>>>
@@ -97,7 +100,8 @@ namespace dilatant
                         const GranularState<dim>      &granular,
                         const Probes<dim>             &probes,
                         const ReferenceSolution<dim>  &reference,
-                        const double                   initial_plastic_fraction);
+                        const double                   initial_plastic_fraction,
+                        const DepositSettings         &deposit);
 } // namespace dilatant
 
 #endif

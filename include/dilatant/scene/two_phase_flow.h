@@ -131,15 +131,38 @@ namespace dilatant
     std::shared_ptr<dealii::FunctionParser<dim>> solid_viscosity;
     /** Whether eta_s is the frictional rho_s nu_s(mu(I_v), p_s, |S|). */
     bool frictional_viscosity = false;
-    /** Newton (not Picard) linearisation of the frictional viscosity. */
-    bool newton = true;
+    /**
+     * 'Nonlinear scheme': how a step treats the frictional viscosity. Picard
+     * freezes it at the last iterate, Newton adds its derivatives, lagged
+     * takes it from the solution at the start of the step (one viscosity
+     * per step; only drag and convection are iterated).
+     */
+    enum class ViscosityScheme
+    {
+      picard,
+      newton,
+      lagged
+    };
+    ViscosityScheme viscosity_scheme = ViscosityScheme::newton;
+
+    bool
+    newton() const
+    {
+      return frictional_viscosity && viscosity_scheme == ViscosityScheme::newton;
+    }
+
+    bool
+    lagged_viscosity() const
+    {
+      return frictional_viscosity && viscosity_scheme == ViscosityScheme::lagged;
+    }
 
     /** How the nonlinear iterations are named in the log: "Newton" where
      *  the frictional viscosity is linearised by Newton, else "Picard". */
     std::string
     nonlinear_scheme() const
     {
-      return frictional_viscosity && newton ? "Newton" : "Picard";
+      return newton() ? "Newton" : "Picard";
     }
 
     /**

@@ -23,6 +23,7 @@
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
 
 #include <mpi.h>
@@ -103,6 +104,9 @@ namespace dilatant
     void
     release_gate();
     /** Add the step's row to the statistics, print it, write field output. */
+    /** The progress line: simulated time, percent, wall time, time left. */
+    void
+    report_progress(const double time) const;
     void
     record_step(const unsigned int    step,
                 const double          time,
@@ -165,6 +169,10 @@ namespace dilatant
 
     MPI_Comm                   comm;
     dealii::ConditionalOStream log;
+    /** Wall time by phase, and since the run began ('Report wall time'). */
+    dealii::TimerOutput timer;
+    dealii::Timer       wall_clock;
+    bool                report_wall_time = true;
 
     std::string output_directory;
     std::string expanded_parameters_prm;
