@@ -1,44 +1,17 @@
-"""Read the field output of the executable (deal.II's zlib-compressed
-binary .vtu, one file per rank): the value of each field at the centre of
-every cell."""
-import base64
+"""Read the field output of the executable (.vtu, one file per rank): the
+value of each field at the centre of every cell."""
 import re
-import struct
-import zlib
 
+import meshio
 import numpy as np
-
-_types = {"Float32": "<f4", "Float64": "<f8", "Int32": "<i4", "UInt8": "u1"}
-
-
-def _decode(text, dtype):
-    # A header of uint32 (blocks, block size, last block size, compressed
-    # size of each block), base64 on its own, then the blocks, base64.
-    text = text.strip()
-    blocks = struct.unpack("<I", base64.b64decode(text[:8])[:4])[0]
-    header_length = 4 * ((4 * (3 + blocks) + 2) // 3)
-    header = struct.unpack("<%dI" % (3 + blocks),
-                           base64.b64decode(text[:header_length]))
-    data = base64.b64decode(text[header_length:])
-    out, position = b"", 0
-    for size in header[3:]:
-        out += zlib.decompress(data[position:position + size])
-        position += size
-    return np.frombuffer(out, dtype=dtype)
 
 
 def read_arrays(path):
-    """{name: array} of a .vtu file; the vertices under 'points'."""
-    xml = open(path).read()
-    arrays = {}
-    for m in re.finditer(r'<DataArray type="(\w+)"(?: Name="(\w+)")?'
-                         r'(?: NumberOfComponents="(\d+)")? format="binary">\s*(.*?)\s*</DataArray>',
-                         xml, re.S):
-        kind, name, components, body = m.groups()
-        values = _decode(body, _types[kind])
-        if components:
-            values = values.reshape(-1, int(components))
-        arrays[name or "points"] = values
+    """{name: array} of the point data of a .vtu file (Debian's
+    python3-meshio); the vertices under 'points'."""
+    mesh = meshio.read(path)
+    arrays = dict(mesh.point_data)
+    arrays["points"] = mesh.points
     return arrays
 
 

@@ -34,7 +34,9 @@ namespace dilatant
                       "mean rate so far) and at the end of the run the wall "
                       "time of each phase (flow assembly, flow linear "
                       "solves, transport, output and statistics; deal.II's "
-                      "TimerOutput, the largest over the ranks). Test scenes "
+                      "TimerOutput, the largest over the ranks), and the "
+                      "statistics the wall time since the start of the run "
+                      "in a last column. Test scenes "
                       "switch it off: wall times differ from run to run.");
     TankGeometry<dim>::declare_parameters(prm);
     MeshRefinement::declare_parameters(prm);
@@ -305,6 +307,9 @@ namespace dilatant
     for (const auto &postprocessor : postprocessors)
       postprocessor->execute(record, statistics, log);
     statistics.add("Field output file", fields_file);
+    if (report_wall_time)
+      statistics.add("Wall time since the start (s)",
+                     Utilities::MPI::max(wall_clock.wall_time(), comm));
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       statistics.write(output_directory + "/statistics");
     if (report_wall_time && step > 0)
