@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Late times of the avalanche with the packed surface and the cell-weight
-cap (Surface cell closures = packed part, Surface transport = sharp
-surface, Surface cell pressure cap = cell weight): the two densest
+cap (Packing surface/Cell closures = packed part, Packing surface/Transport = sharp
+surface, Packing surface/Cell pressure cap = cell weight): the two densest
 packings (phi_pl,0 = 0.566, 0.575) on 40 rows to 2400 s, and the
 near-critical one (0.537) on 80 rows to 1000 s. Prints, at chosen times,
 u_s(4.7 mm) against the analytic surface velocity of the layer, the basal

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The avalanche (prm/verification/inclined_plane_avalanche.prm) with the
-packed surface and 'Surface cell pressure cap = cell weight' on 20 rows,
+packed surface and 'Packing surface/Cell pressure cap = cell weight' on 20 rows,
 for the loose (phi_pl,0 = 0.519) and the near-critical (0.537) layer, as
 scripts/plot_inclined_plane_avalanche.py --packed-surface
 --cell-weight-cap runs them on 40: prints the basal excess pore pressure

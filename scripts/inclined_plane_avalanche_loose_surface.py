@@ -2,9 +2,9 @@
 """The late pore pressure of the loose avalanche
 (prm/verification/inclined_plane_avalanche.prm at phi_pl,0 = 0.519, phi_o =
 0.561): runs it to the end time on 20 and 40 (the scene's) rows of cells
-with the surface cells read as packed ('Two-phase flow/Surface cell
-closures = packed part') and phi moved with the sharp surface ('Surface
-transport = sharp surface'), p_ss capped by the cell below, and on 40 rows
+with the surface cells read as packed ('Packing
+surface/Cell closures = packed part') and phi moved with the sharp surface ('Packing
+surface/Transport = sharp surface'), p_ss capped by the cell below, and on 40 rows
 with the closures of the cell means and upwind transport (the code's
 defaults), two runs at a time, all at
 steps of up to 0.05 s;

@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """Where the basal suction of the near-critical avalanche layer with the
 packed surface comes from (prm/verification/inclined_plane_avalanche.prm,
-phi_pl,0 = 0.537, 'Surface cell closures = packed part', 'Surface
-transport = sharp surface'): runs the layer to the end time (default
+phi_pl,0 = 0.537, 'Packing surface/Cell closures = packed part', 'Packing
+surface/Transport = sharp surface'): runs the layer to the end time (default
 400 s) on 40, 20 and 80 rows, and on 20 rows with the trace of grains above the
 surface tied to the fluid (masking drag up to phi = 0.1, 1e8 kg m^-3 s^-1),
 and on 40 and 20 rows with the p_ss of the surface cell capped by the
-linear profile to its surface ('Surface cell pressure cap = linear
+linear profile to its surface ('Packing surface/Cell pressure cap = linear
 profile'), and the loose layer (phi_pl,0 = 0.519) on 40 rows with the
 cell-below cap, and prints, from the last field output, the balance of the mixture normal
 to the bed in the rows of the layer: the solid pressure p_s = p_c + p_ss
@@ -55,10 +55,10 @@ variants = {
         "Two-phase flow/Clear fluid/Masking solid fraction": 0.1,
         "Two-phase flow/Clear fluid/Masking drag coefficient": 1e8},
     "40 rows, linear-profile cap": {
-        "Two-phase flow/Surface cell pressure cap": "linear profile"},
+        "Packing surface/Cell pressure cap": "linear profile"},
     "20 rows, linear-profile cap": {
         "Geometry/Y repetitions": 20,
-        "Two-phase flow/Surface cell pressure cap": "linear profile"},
+        "Packing surface/Cell pressure cap": "linear profile"},
     "40 rows, loose layer": {
         "Initial state/Initial plastic solid fraction": 0.519},
 }

@@ -16,15 +16,15 @@ from statistics_file import read_statistics
 # the other caps to it); CELL_MEANS: the code's defaults, each cell read by
 # its mean phi, upwind transport.
 PACKED_SURFACE = {
-    "Two-phase flow/Surface cell closures": "packed part",
-    "Two-phase flow/Surface transport": "sharp surface",
-    "Two-phase flow/Surface cell pressure cap": "cell below"}
+    "Packing surface/Cell closures": "packed part",
+    "Packing surface/Transport": "sharp surface",
+    "Packing surface/Cell pressure cap": "cell below"}
 SCENE_SURFACE = {
-    **PACKED_SURFACE, "Two-phase flow/Surface cell pressure cap": "cell weight"}
+    **PACKED_SURFACE, "Packing surface/Cell pressure cap": "cell weight"}
 CELL_MEANS = {
-    "Two-phase flow/Surface cell closures": "cell mean",
-    "Two-phase flow/Surface transport": "upwind",
-    "Two-phase flow/Surface cell pressure cap": "cell below"}
+    "Packing surface/Cell closures": "cell mean",
+    "Packing surface/Transport": "upwind",
+    "Packing surface/Cell pressure cap": "cell below"}
 
 
 # The stepping of the long avalanche runs: steps of up to 0.05 s; a failed
@@ -182,10 +182,10 @@ def surface_variant(argv, usage):
         return {}, "", "surface cells packed, sharp surface, cell-weight cap", rest
     entries = dict(PACKED_SURFACE)
     if cap:
-        entries["Two-phase flow/Surface cell pressure cap"] = caps[cap[0]]
+        entries["Packing surface/Cell pressure cap"] = caps[cap[0]]
     return (entries, "_packed_surface" + (cap[0][1:].replace("-", "_") if cap else ""),
             "surface cells packed, sharp surface, cap: %s"
-            % entries["Two-phase flow/Surface cell pressure cap"], rest)
+            % entries["Packing surface/Cell pressure cap"], rest)
 
 
 def describe_surface(entries, label):

@@ -37,49 +37,6 @@ namespace dilatant
                       "field moving with the grains, 0 at t = 0), so that "
                       "p_s = p_c + p_ss. 'false': p_s = p_c and nothing of "
                       "it is stored or computed.");
-    prm.declare_entry(
-      "Surface cell closures",
-      "cell mean",
-      Patterns::Selection("cell mean|packed part"),
-      "With the shear-induced pressure: how a cell at the surface of a "
-      "packing, partly filled as the surface passes through it, reads p_ss. "
-      "'packed part': its grains form a packing of solid fraction phi_e = "
-      "phi + s (phi_below - phi)^+, s = clamp(1 - phi_above/phi, 0, 1) (phi "
-      "of the face neighbours below and above along gravity), which fills "
-      "the part f = phi/phi_e of the cell. p_inf is that of phi_e; the "
-      "pressure of the packing, p_c + w(phi_e) g(f) p_ss, is the one of its "
-      "viscous number (frictional viscosity and dilatancy law); the cell's "
-      "mean solid pressure is p_c + f w(phi_e) g(f) p_ss (g: 'Granular "
-      "rheology/Surface cell fill threshold'). Inside a packing phi_e = phi "
-      "and both are p_c + w(phi) p_ss. The packing of a surface cell is the "
-      "top of the packing below it: its p_ss is held to at most the p_ss of "
-      "the cell below, in the cell's share s. 'cell mean': phi_e = phi "
-      "everywhere: a partly filled surface cell cannot carry its weight by "
-      "its solid pressure. Use 'packed part' with 'Surface transport = "
-      "sharp surface' and 'Surface cell pressure cap = cell weight', as the "
-      "avalanche scene does: then loose and dense layers end on the steady "
-      "flow within the mesh error (doc/model.md, 'Surface cells'; "
-      "doc/verification/inclined_plane_avalanche.md).");
-    prm.declare_entry(
-      "Surface cell pressure cap",
-      "cell below",
-      Patterns::Selection("cell below|linear profile|cell weight"),
-      "With 'Surface cell closures = packed part': the cap of the p_ss of a "
-      "surface cell, in its surface share s. 'cell below': the p_ss of the "
-      "cell below it. 'linear profile': under clear fluid, the mean over the "
-      "packed part of a pressure that falls linearly from the p_ss of the "
-      "cell below, at its centre, to 0 at the packing's surface, r = f/(1 + "
-      "2 f) of it on a uniform mesh (f the packed fraction of the cell's "
-      "height): in steady shear the weight the packed part carries; where "
-      "more grains lie on the cell, the p_ss below: (1 - s + s r) times it. "
-      "'cell weight': the share r of it that makes the cell's mean solid "
-      "pressure the weight above its centre of the grains spread over their "
-      "cells, as the discretisation spreads them (1/(1 + 2 f) on a uniform "
-      "mesh under clear fluid), with the grains of the cell above; in the "
-      "share of that cell that has more grains on it, the p_ss below. "
-      "'cell below' over-loads a dense layer, 'linear profile' leaves a "
-      "loose one a lasting pore pressure; 'cell weight' is the avalanche "
-      "scene's (doc/model.md, 'Surface cells').");
     prm.leave_subsection();
   }
 
@@ -92,16 +49,10 @@ namespace dilatant
     prm.enter_subsection("Two-phase flow");
     dilatancy              = prm.get_bool("Dilatancy");
     shear_induced_pressure = prm.get_bool("Shear-induced pressure");
-    packed_surface_cells   = prm.get("Surface cell closures") == "packed part";
-    const std::string cap  = prm.get("Surface cell pressure cap");
-    surface_cap = cap == "linear profile" ? SurfaceCap::linear_profile :
-                  cap == "cell weight"    ? SurfaceCap::cell_weight :
-                                            SurfaceCap::cell_below;
-    require_entry(surface_cap == SurfaceCap::cell_below || packed_surface_cells,
-                  "Two-phase flow/Surface cell pressure cap",
-                  prm.get("Surface cell pressure cap"),
-                  "needs 'Surface cell closures = packed part'");
     prm.leave_subsection();
+    const PackingSurfaceOptions surface = PackingSurfaceOptions::parse_parameters(prm);
+    packed_surface_cells                = surface.packed_cells;
+    surface_cap                         = surface.pressure_cap;
   }
 
 

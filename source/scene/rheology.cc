@@ -1,4 +1,5 @@
 #include <dilatant/input_error.h>
+#include <dilatant/scene/packing_surface_options.h>
 #include <dilatant/scene/rheology.h>
 
 namespace dilatant
@@ -91,15 +92,6 @@ namespace dilatant
                         "at the network fraction plus this, so that p_s has "
                         "no jump where a cell crosses the network fraction. "
                         "Must be > 0. Units: none.");
-      prm.declare_entry("Surface cell fill threshold",
-                        number(d.surface_fill_threshold),
-                        Patterns::Double(0., 0.5),
-                        "Guard of 'Two-phase flow/Surface cell closures = "
-                        "packed part': a cell whose packing fills less than "
-                        "this part of it (phi/phi_e) holds only a trace of "
-                        "grains, with no p_ss; the weight of p_ss falls from "
-                        "the fill at twice this to 0 at this. Must be > 0 "
-                        "and at most 0.5. Units: none.");
       prm.declare_entry("Mixture viscosity maximum packing",
                         number(d.mixture_max_packing), Patterns::Double(0., 1.),
                         "phi_max of nu_mix = nu_f (1 + 2.5 phi / (1 - "
@@ -117,6 +109,7 @@ namespace dilatant
   void
   Rheology::parse_parameters(ParameterHandler &prm)
   {
+    law.surface_fill_threshold = PackingSurfaceOptions::parse_parameters(prm).fill_threshold;
     prm.enter_subsection("Granular rheology");
     {
       law.static_friction          = prm.get_double("Static friction coefficient");
@@ -141,7 +134,6 @@ namespace dilatant
         prm.get_double("Granular network solid fraction");
       law.network_transition_width =
         prm.get_double("Granular network transition width");
-      law.surface_fill_threshold = prm.get_double("Surface cell fill threshold");
       law.mixture_max_packing = prm.get_double("Mixture viscosity maximum packing");
       law.mixture_guard       = prm.get_double("Mixture viscosity guard");
 
@@ -155,7 +147,6 @@ namespace dilatant
             {"Shear-induced pressure guard", law.shear_pressure_guard},
             {"Granular network solid fraction", law.network_solid_fraction},
             {"Granular network transition width", law.network_transition_width},
-            {"Surface cell fill threshold", law.surface_fill_threshold},
             {"Mixture viscosity guard", law.mixture_guard}})
         require_entry(value > 0, path + entry, prm.get(entry), "it must be > 0");
       require_entry(law.critical_solid_fraction < law.random_close_packing,

@@ -1,5 +1,6 @@
 #include <dilatant/function_entry.h>
 #include <dilatant/input_error.h>
+#include <dilatant/scene/packing_surface_options.h>
 #include <dilatant/scene/two_phase_flow.h>
 
 namespace dilatant
@@ -170,34 +171,6 @@ namespace dilatant
                         "settled bed, whose gradient balances the weight "
                         "normal to the bed, phi (rho_s - rho_f) g cos(theta), "
                         "at every point.");
-      prm.declare_entry("Surface cell pressure gradient",
-                        "face distance",
-                        Patterns::Selection("face distance|linear profile"),
-                        "With 'Solid pressure = contact pressure': how the "
-                        "solid-pressure gradient reconstructed in a cell "
-                        "reads a face neighbour that holds only the top of "
-                        "the cell's packing. 'face distance': a neighbour "
-                        "with solid pressure counts as a full cell (centre "
-                        "difference), one without as the surface of the "
-                        "packing at the shared face; the switch between the "
-                        "two jumps by a factor 2 as soon as the neighbour's "
-                        "pressure turns positive. 'linear profile': a "
-                        "neighbour with less than h_n/(2 h_n + h) of the "
-                        "cell's pressure (1/3 on a uniform mesh; h, h_n the "
-                        "widths of the cell and the neighbour along the "
-                        "axis) holds the surface inside it, where a pressure "
-                        "falling linearly to 0 gives both cell means; the "
-                        "neighbour's own gradient is then that of the "
-                        "packing over the part of it the packing fills, in "
-                        "the share 1 - phi_beyond/phi_n (phi_beyond of its "
-                        "neighbour on the far side), the rest its centre "
-                        "differences. Continuous in the pressures, equal to "
-                        "the centre difference from that ratio on, and "
-                        "exact for a packing at rest. Experimental: it "
-                        "changes neither the loose avalanche's late pore "
-                        "pressure nor, with 'Surface cell closures = packed "
-                        "part', the Newton failures of the dense ones "
-                        "(doc/model.md, \"Contact pressure\").");
       prm.declare_entry("Transport solid fraction",
                         "true",
                         Patterns::Bool(),
@@ -205,31 +178,6 @@ namespace dilatant
                         "finite volumes, conservative). 'false' keeps the "
                         "initial phi, e.g. to study a flow through a given "
                         "bed; then nothing of the transport is computed.");
-      prm.declare_entry("Surface transport",
-                        "upwind",
-                        Patterns::Selection("upwind|sharp surface"),
-                        "How phi crosses the upper face of a cell (the face "
-                        "most nearly against gravity). 'upwind': with the "
-                        "cell's mean phi, so a packing rising through a cell "
-                        "leaks grains into the clear fluid above long before "
-                        "its surface reaches that face. 'sharp surface': a "
-                        "cell under sparser grains holds its phi as a "
-                        "packing of phi_e at its bottom (phi_e as in "
-                        "'Surface cell closures = packed part') and lets "
-                        "out only the share 1 - s (1 - r) of it, s = "
-                        "clamp(1 - phi_above/phi, 0, 1), r rising from 0 at "
-                        "the fill phi/phi_e = 'Surface outflow onset fill' "
-                        "to 1 when full: a cell inside a packing (s ~ 0) is "
-                        "the upwind cell. Conservative; needs 'Transport "
-                        "solid fraction' and gravity; the avalanche "
-                        "scene's (doc/model.md, 'Transport of phi').");
-      prm.declare_entry("Surface outflow onset fill",
-                        "0.9",
-                        Patterns::Double(0., 0.999),
-                        "'Surface transport = sharp surface': the fill "
-                        "phi/phi_e of a surface cell from which its grains "
-                        "begin to leave through its upper face (all of them "
-                        "at fill 1). Units: none.");
       prm.enter_subsection("Clear fluid");
       {
         prm.declare_entry("Residual solid fraction",
@@ -307,8 +255,6 @@ namespace dilatant
                     "convection needs inertia: set 'Inertia' to BDF1 or BDF2 "
                     "or 'Convection' to false");
       solid_pressure           = prm.get("Solid pressure");
-      linear_surface_gradient =
-        prm.get("Surface cell pressure gradient") == "linear profile";
       frictional_viscosity =
         prm.get("Solid viscosity model") == "granular rheology";
       {
@@ -323,17 +269,6 @@ namespace dilatant
                     "the frictional viscosity needs the solid pressure: set "
                     "'Solid pressure' to 'contact pressure'");
       transport                = prm.get_bool("Transport solid fraction");
-      sharp_surface            = prm.get("Surface transport") == "sharp surface";
-      surface_onset_fill       = prm.get_double("Surface outflow onset fill");
-      require_entry(!sharp_surface || transport,
-                    "Two-phase flow/Surface transport",
-                    prm.get("Surface transport"),
-                    "needs 'Transport solid fraction = true'");
-      require_entry(!sharp_surface || gravity > 0,
-                    "Two-phase flow/Surface transport",
-                    prm.get("Surface transport"),
-                    "needs gravity to tell the upper face: set "
-                    "'Materials/Gravitational acceleration' above 0");
       iterated_coupling = prm.get("Coupling scheme") == "iterated";
       coupling_tolerance      = prm.get_double("Coupling tolerance");
       max_coupling_iterations = prm.get_integer("Maximum coupling iterations");
@@ -358,6 +293,9 @@ namespace dilatant
       prm.leave_subsection();
     }
     prm.leave_subsection();
+
+    linear_surface_gradient =
+      PackingSurfaceOptions::parse_parameters(prm).linear_pressure_gradient;
   }
 
 

@@ -71,9 +71,9 @@ namespace dilatant
     flow_solver.clear();
     smallest_cell = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(double(dim));
     transport_system.setup_dofs();
-    if (two_phase_flow.sharp_surface)
+    if (packing_surface.sharp_transport)
       transport_system.set_sharp_surface(two_phase_flow.gravity_vector(),
-                                         two_phase_flow.surface_onset_fill);
+                                         packing_surface.outflow_onset_fill);
     transport_system.interpolate_solid_fraction(
       typename InitialState<dim>::SolidFraction(initial_state, geometry));
     granular.initialize(transport_system, initial_state.initial_plastic_fraction);

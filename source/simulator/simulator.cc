@@ -52,6 +52,7 @@ namespace dilatant
     ReferenceSolution<dim>::declare_parameters(prm);
     Probes<dim>::declare_parameters(prm);
     GranularState<dim>::declare_parameters(prm);
+    PackingSurfaceOptions::declare_parameters(prm);
     DepositStatistics<dim>::declare_parameters(prm);
   }
 
@@ -92,6 +93,16 @@ namespace dilatant
     reference_solution.parse_parameters(prm);
     probes.parse_parameters(prm);
     granular.parse_parameters(prm);
+    packing_surface = PackingSurfaceOptions::parse_parameters(prm);
+    require_entry(!packing_surface.sharp_transport || two_phase_flow.transport,
+                  "Packing surface/Transport",
+                  "sharp surface",
+                  "needs 'Two-phase flow/Transport solid fraction = true'");
+    require_entry(!packing_surface.sharp_transport || two_phase_flow.gravity > 0,
+                  "Packing surface/Transport",
+                  "sharp surface",
+                  "needs gravity to tell the upper face: set "
+                  "'Materials/Gravitational acceleration' above 0");
     require_entry(!(granular.dilatancy || granular.shear_induced_pressure) ||
                     (two_phase_flow.uses_contact_pressure() && two_phase_flow.transport),
                   granular.dilatancy ? "Two-phase flow/Dilatancy" :

@@ -51,7 +51,7 @@ namespace dilatant
       const dealii::DoFHandler<dim>               *flow_dofs     = nullptr;
       const dealii::TrilinosWrappers::MPI::Vector *iterate       = nullptr;
       const dealii::TrilinosWrappers::MPI::Vector *previous_pass = nullptr;
-      /** 'Two-phase flow/Surface cell pressure gradient = linear profile'. */
+      /** 'Packing surface/Cell pressure gradient = linear profile'. */
       bool linear_surface_gradient = false;
     };
 

@@ -112,8 +112,8 @@ namespace dilatant
      *   g = sum_faces gradient_weight_f (p_c,neighbour - p_c),
      * where the neighbour's p_c enters if its grains touch, and 0 (the
      * surface of the packing) if not; wall faces have weight 0. Where the
-     * cell holds only the top of its neighbour's packing ('Surface cell
-     * pressure gradient = linear profile') its own p_c enters that face's
+     * cell holds only the top of its neighbour's packing ('Packing
+     * surface/Cell pressure gradient = linear profile') its own p_c enters that face's
      * term only in part:
      *   g = sum_faces gradient_weight_f (p_c,neighbour - own_pressure_factor_f p_c),
      * own_pressure_factor = 0 where the cell is all surface (clear fluid

@@ -14,8 +14,8 @@ namespace dilatant
    * their shared face. The cell means are then
    *   p_full = G (a + h_full / 2),   p_partial = G a^2 / (2 h_partial),
    * exact for the linear pressure of a packing at rest under its weight.
-   * This is the 'linear profile' reading of 'Two-phase flow/Surface cell
-   * pressure gradient' (doc/model.md, "Contact pressure").
+   * This is the 'linear profile' reading of 'Packing
+   * surface/Cell pressure gradient' (doc/model.md, "Contact pressure").
    */
 
   /**
@@ -73,7 +73,7 @@ namespace dilatant
     return share < 0 ? 0. : (share > 1 ? 1. : share);
   }
   /**
-   * 'Two-phase flow/Surface transport = sharp surface': the part of its
+   * 'Packing surface/Transport = sharp surface': the part of its
    * phi that a cell carries out through its upper face (the face most
    * nearly against gravity). A cell of solid fraction @p phi under
    * @p phi_above, whose grains form a packing of @p phi_packed at its

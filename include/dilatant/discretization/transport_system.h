@@ -62,7 +62,7 @@ namespace dilatant
                      const dealii::TrilinosWrappers::MPI::Vector &flow_solution) const;
 
     /**
-     * 'Two-phase flow/Surface transport = sharp surface': from now on a
+     * 'Packing surface/Transport = sharp surface': from now on a
      * cell lets out through its upper face (most nearly against gravity
      * @p down) only the share surface_outflow_share() of its phi, so that
      * a rising packing fills the cell that holds its surface before grains

@@ -356,7 +356,7 @@ namespace dilatant
     }
 
     /**
-     * 'Surface cell closures = packed part': p_ss of a surface cell, whose
+     * 'Packing surface/Cell closures = packed part': p_ss of a surface cell, whose
      * packing is the top of the packing of the cell below it, held to at
      * most the p_ss @p below of that cell in the cell's surface share
      * @p share (s = clamp(1 - phi_above/phi, 0, 1): 1 under clear fluid, 0
@@ -372,7 +372,7 @@ namespace dilatant
     }
 
     /**
-     * 'Surface cell pressure cap = linear profile': the cap of the p_ss of
+     * 'Packing surface/Cell pressure cap = linear profile': the cap of the p_ss of
      * a surface cell, the packed part of which (the share @p fill f of its
      * height @p height) tops the packing of the cell below (height
      * @p height_below, p_ss @p below at its centre). Under clear fluid the
@@ -402,7 +402,7 @@ namespace dilatant
     }
 
     /**
-     * 'Surface cell pressure cap = cell weight': the cap of the p_ss of a
+     * 'Packing surface/Cell pressure cap = cell weight': the cap of the p_ss of a
      * surface cell (solid fraction @p phi, packed reading @p packed_fraction
      * phi_e, height @p height) on the packing of the cell below (solid
      * fraction @p phi_below, height @p height_below, p_ss @p below at its

@@ -1,6 +1,7 @@
 #ifndef dilatant_scene_granular_state_h
 #define dilatant_scene_granular_state_h
 
+#include <dilatant/scene/packing_surface_options.h>
 #include <dilatant/physics/granular_rheology.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -49,23 +50,19 @@ namespace dilatant
     bool dilatancy              = false;
     bool shear_induced_pressure = false;
     /**
-     * 'Surface cell closures = packed part': a cell at the surface of a
+     * 'Packing surface/Cell closures = packed part': a cell at the surface of a
      * packing reads p_ss as its packed part (physics::packed_solid_fraction,
      * physics::shear_pressure_weight); 'cell mean': at the cell's mean phi.
      */
     bool packed_surface_cells = false;
     /**
-     * 'Surface cell pressure cap': the p_ss of a surface cell is capped, in
+     * 'Packing surface/Cell pressure cap': the p_ss of a surface cell is capped, in
      * its surface share, by that of the cell below ('cell below'), or by
      * physics::linear_surface_shear_pressure_cap ('linear profile') or
      * physics::cell_weight_surface_shear_pressure_cap ('cell weight') of it.
      */
-    enum class SurfaceCap
-    {
-      cell_below,
-      linear_profile,
-      cell_weight
-    } surface_cap = SurfaceCap::cell_below;
+    using SurfaceCap       = PackingSurfaceOptions::SurfaceCap;
+    SurfaceCap surface_cap = SurfaceCap::cell_below;
 
     /**
      * The packed reading phi_e of every cell from the current phi of
@@ -136,7 +133,7 @@ namespace dilatant
     /** phi_e per cell (ghosted; empty unless 'packed part' with p_ss). */
     dealii::TrilinosWrappers::MPI::Vector packed_solid_fraction;
     /**
-     * Per cell (ghosted; only with 'Surface cell pressure cap = cell
+     * Per cell (ghosted; only with 'Packing surface/Cell pressure cap = cell
      * weight'): its surface share s = clamp(1 - phi_above/phi, 0, 1), 1 if
      * the cell is empty, 0 if it has no face neighbour above (what lies on
      * it is not known). The cap of the cell below reads it.

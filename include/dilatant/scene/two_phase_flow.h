@@ -109,15 +109,12 @@ namespace dilatant
     bool    convection = false;
     /** Whether phi moves with the solid. */
     bool transport = true;
-    /** 'Surface transport = sharp surface' and its 'Surface outflow onset fill'. */
-    bool   sharp_surface      = false;
-    double surface_onset_fill = 0.9;
     /** "none", "lithostatic" or "contact pressure" (see the entry). */
     std::string solid_pressure = "none";
     /**
-     * 'Surface cell pressure gradient = linear profile': the reconstructed
-     * solid-pressure gradient places the surface of a packing inside a
-     * partly filled neighbour (packing_surface.h).
+     * 'Packing surface/Cell pressure gradient = linear profile': the
+     * reconstructed solid-pressure gradient places the surface of a packing
+     * inside a partly filled neighbour (packing_surface.h).
      */
     bool linear_surface_gradient = false;
 

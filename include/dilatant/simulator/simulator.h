@@ -16,6 +16,7 @@
 #include <dilatant/scene/gate.h>
 #include <dilatant/scene/granular_state.h>
 #include <dilatant/scene/initial_state.h>
+#include <dilatant/scene/packing_surface_options.h>
 #include <dilatant/scene/rheology.h>
 #include <dilatant/scene/two_phase_flow.h>
 #include <dilatant/time_stepping/step_size_limits.h>
@@ -204,6 +205,7 @@ namespace dilatant
     ReferenceSolution<dim>   reference_solution;
     Probes<dim>              probes;
     GranularState<dim>       granular;
+    PackingSurfaceOptions    packing_surface;
     FieldOutput<dim>         field_output;
     Statistics               statistics;
 
