@@ -1,5 +1,6 @@
 #include <dilatant/discretization/cell_neighbours.h>
 #include <dilatant/discretization/contact_pressure_gradient.h>
+#include <dilatant/discretization/solid_face_fluxes.h>
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/flow_system.h>
 #include <dilatant/discretization/packing_surface.h>
@@ -31,18 +32,10 @@ namespace dilatant
     const TrilinosWrappers::MPI::Vector                  &flow_vector,
     std::vector<double>                                  &fluxes)
   {
-    const auto flow_cell = dof_cell<dim>(phi_cell, *inputs.flow_dofs);
-    const FEValuesExtractors::Vector solid(0);
-    fluxes.assign(phi_cell->n_faces(), 0.);
-    face_u_s.resize(flow_face_values.n_quadrature_points);
-    for (const unsigned int f : phi_cell->face_indices())
-      {
-        flow_face_values.reinit(flow_cell, f);
-        flow_face_values[solid].get_function_values(flow_vector, face_u_s);
-        for (unsigned int q = 0; q < face_u_s.size(); ++q)
-          fluxes[f] += face_u_s[q] * flow_face_values.normal_vector(q) *
-                       flow_face_values.JxW(q);
-      }
+    cell_solid_face_fluxes(flow_face_values,
+                           dof_cell<dim>(phi_cell, *inputs.flow_dofs),
+                           flow_vector,
+                           fluxes);
   }
 
 

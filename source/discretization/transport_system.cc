@@ -67,41 +67,16 @@ namespace dilatant
 
   namespace
   {
-    /**
-     * Calls @p f(cell, fluxes) for every locally owned cell, fluxes[f] =
-     * int_face u_s . n (m^2/s in 2D) over face f, n the cell's outward
-     * normal. The flow and phi DoF handlers share the triangulation.
-     */
+    /** Calls @p f(cell, fluxes) for every locally owned cell of @p dofs. */
     template <int dim, typename F>
     void
-    for_each_cell_fluxes(const DoFHandler<dim>               &phi_dofs,
-                         const DoFHandler<dim>               &flow_dofs,
-                         const TrilinosWrappers::MPI::Vector &flow_solution,
-                         const F                             &f)
+    for_each_cell_fluxes(const DoFHandler<dim>        &dofs,
+                         const SolidFaceFluxes<dim>   &solid_fluxes,
+                         const F                      &f)
     {
-      const QGauss<dim - 1> quadrature(3);
-      FEFaceValues<dim>     face_values(flow_dofs.get_fe(),
-                                    quadrature,
-                                    update_values | update_normal_vectors |
-                                      update_JxW_values);
-      std::vector<Tensor<1, dim>>      u_s(quadrature.size());
-      const FEValuesExtractors::Vector solid(0);
-      std::vector<double>              fluxes(GeometryInfo<dim>::faces_per_cell);
-      for (const auto &cell : phi_dofs.active_cell_iterators())
+      for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
-          {
-            const auto flow_cell = dof_cell<dim>(cell, flow_dofs);
-            for (const unsigned int face_no : cell->face_indices())
-              {
-                face_values.reinit(flow_cell, face_no);
-                face_values[solid].get_function_values(flow_solution, u_s);
-                fluxes[face_no] = 0;
-                for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  fluxes[face_no] +=
-                    (u_s[q] * face_values.normal_vector(q)) * face_values.JxW(q);
-              }
-            f(cell, fluxes);
-          }
+          f(cell, solid_fluxes.of(cell));
     }
   } // namespace
 
@@ -114,9 +89,10 @@ namespace dilatant
     const TrilinosWrappers::MPI::Vector &flow_solution) const
   {
     // Largest outflow rate per cell volume.
-    double worst = 0;
-    for_each_cell_fluxes(dof_handler, flow_dofs, flow_solution,
-                         [&](const auto &cell, const std::vector<double> &fluxes) {
+    const SolidFaceFluxes<dim> solid_fluxes(dof_handler, flow_dofs, flow_solution);
+    double                     worst = 0;
+    for_each_cell_fluxes(dof_handler, solid_fluxes,
+                         [&](const auto &cell, const ArrayView<const double> &fluxes) {
                            double outflow = 0;
                            for (const double flux : fluxes)
                              outflow += std::max(flux, 0.);
@@ -180,6 +156,19 @@ namespace dilatant
                                 const double                         dt,
                                 const double                         max_solid_fraction)
   {
+    return advance(SolidFaceFluxes<dim>(dof_handler, flow_dofs, flow_solution),
+                   dt,
+                   max_solid_fraction);
+  }
+
+
+
+  template <int dim>
+  TransportReport
+  TransportSystem<dim>::advance(const SolidFaceFluxes<dim> &solid_fluxes,
+                                const double                dt,
+                                const double                max_solid_fraction)
+  {
     TransportReport report;
     const MPI_Comm  comm = dof_handler.get_communicator();
     TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(), comm);
@@ -187,8 +176,8 @@ namespace dilatant
       sharp_surface ? surface_outflow_shares() : TrilinosWrappers::MPI::Vector();
 
     for_each_cell_fluxes(
-      dof_handler, flow_dofs, flow_solution,
-      [&](const auto &cell, const std::vector<double> &fluxes) {
+      dof_handler, solid_fluxes,
+      [&](const auto &cell, const ArrayView<const double> &fluxes) {
         const auto   i      = cell_dof(cell);
         const double own    = phi[i];
         double       change = 0, outflow = 0;
@@ -252,16 +241,15 @@ namespace dilatant
 
   template <int dim>
   void
-  TransportSystem<dim>::advect(const DoFHandler<dim>               &flow_dofs,
-                               const TrilinosWrappers::MPI::Vector &flow_solution,
-                               const double                         dt,
-                               TrilinosWrappers::MPI::Vector       &q) const
+  TransportSystem<dim>::advect(const SolidFaceFluxes<dim>    &solid_fluxes,
+                               const double                   dt,
+                               TrilinosWrappers::MPI::Vector &q) const
   {
     TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(),
                                        dof_handler.get_communicator());
     for_each_cell_fluxes(
-      dof_handler, flow_dofs, flow_solution,
-      [&](const auto &cell, const std::vector<double> &fluxes) {
+      dof_handler, solid_fluxes,
+      [&](const auto &cell, const ArrayView<const double> &fluxes) {
         const double own    = cell_value(q, cell);
         double       change = 0;
         for (const unsigned int face_no : cell->face_indices())

@@ -125,15 +125,14 @@ namespace dilatant
 
   template <int dim>
   void
-  GranularState<dim>::advect(const TransportSystem<dim>          &transport,
-                             const DoFHandler<dim>               &flow_dofs,
-                             const TrilinosWrappers::MPI::Vector &flow,
-                             const double                         dt)
+  GranularState<dim>::advect(const TransportSystem<dim> &transport,
+                             const SolidFaceFluxes<dim> &solid_fluxes,
+                             const double                dt)
   {
     if (dilatancy)
-      transport.advect(flow_dofs, flow, dt, phi_pl);
+      transport.advect(solid_fluxes, dt, phi_pl);
     if (shear_induced_pressure)
-      transport.advect(flow_dofs, flow, dt, p_ss);
+      transport.advect(solid_fluxes, dt, p_ss);
   }
 
 

@@ -141,14 +141,19 @@ namespace dilatant
   {
     TimerOutput::Scope     scope(timer, "transport");
     const DoFHandler<dim> &flow_dofs = flow_system.get_dof_handler();
-    transport =
-      transport_system.advance(flow_dofs, new_flow, step_size, rheology.law.random_close_packing);
+    // One computation of the solid face fluxes for phi, phi_pl and p_ss.
+    const SolidFaceFluxes<dim> solid_fluxes(transport_system.get_dof_handler(),
+                                            flow_dofs,
+                                            new_flow);
+    transport = transport_system.advance(solid_fluxes,
+                                         step_size,
+                                         rheology.law.random_close_packing);
     // The step size came from the old velocity; the upwind update is only
     // bounded up to Courant number 1.
     if (transport.courant_number > 1)
       throw std::runtime_error("the Courant number of the new solid velocity is " +
                                format_number(transport.courant_number) + " (above 1)");
-    granular.advect(transport_system, flow_dofs, new_flow, step_size);
+    granular.advect(transport_system, solid_fluxes, step_size);
     granular.update_surface_packing(transport_system, two_phase_flow.gravity_vector());
     granular_sources = granular.apply_sources(transport_system,
                                               flow_dofs,

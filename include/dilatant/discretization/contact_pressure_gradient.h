@@ -99,7 +99,6 @@ namespace dilatant
     const Inputs                        inputs;
     dealii::FEValues<dim>               flow_values_gradients;
     dealii::FEFaceValues<dim>           flow_face_values;
-    std::vector<dealii::Tensor<1, dim>> face_u_s;
     std::vector<double>                 divergence, fluxes, previous_fluxes;
     bool                                upwind = false;
     double                              excess = 0;

@@ -1,6 +1,8 @@
 #ifndef dilatant_discretization_transport_system_h
 #define dilatant_discretization_transport_system_h
 
+#include <dilatant/discretization/solid_face_fluxes.h>
+
 #include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
@@ -82,19 +84,23 @@ namespace dilatant
             const dealii::TrilinosWrappers::MPI::Vector &flow_solution,
             const double                               dt,
             const double                               max_solid_fraction);
+    /** The same with the solid face fluxes of that solution. */
+    TransportReport
+    advance(const SolidFaceFluxes<dim> &solid_fluxes,
+            const double                dt,
+            const double                max_solid_fraction);
 
     /**
-     * One explicit upwind step of u_s . grad q = 0 for a property q of the
-     * grains (ghosted, the layout of phi), e.g. phi_pl or p_ss:
+     * One explicit upwind step, with the solid face fluxes of a solution,
+     * of u_s . grad q = 0 for a property q of the grains (ghosted, the layout of phi), e.g. phi_pl or p_ss:
      *   q_K^{n+1} = q_K^n - dt / |K| sum_inflow faces int_f (u_s . n) (q_L - q_K),
      * a convex combination of old values while the Courant number is at
      * most 1; through the domain boundary the cell keeps its value.
      */
     void
-    advect(const dealii::DoFHandler<dim>             &flow_dofs,
-           const dealii::TrilinosWrappers::MPI::Vector &flow_solution,
-           const double                               dt,
-           dealii::TrilinosWrappers::MPI::Vector     &q) const;
+    advect(const SolidFaceFluxes<dim>            &solid_fluxes,
+           const double                           dt,
+           dealii::TrilinosWrappers::MPI::Vector &q) const;
 
     /** A ghosted cell field with the layout of phi, every value @p value. */
     dealii::TrilinosWrappers::MPI::Vector

@@ -14,6 +14,8 @@ namespace dilatant
 {
   template <int dim>
   class TransportSystem;
+  template <int dim>
+  class SolidFaceFluxes;
 
   /** What the sources of a step did, for the step-size control. */
   struct GranularSourceReport
@@ -86,12 +88,11 @@ namespace dilatant
     initialize(const TransportSystem<dim> &transport,
                const double                initial_plastic_fraction);
 
-    /** Move both fields with the solid velocity of the ghosted @p flow. */
+    /** Move both fields with the solid face fluxes of a flow solution. */
     void
-    advect(const TransportSystem<dim>                 &transport,
-           const dealii::DoFHandler<dim>               &flow_dofs,
-           const dealii::TrilinosWrappers::MPI::Vector &flow,
-           const double                                 dt);
+    advect(const TransportSystem<dim>  &transport,
+           const SolidFaceFluxes<dim>  &solid_fluxes,
+           const double                 dt);
 
     /**
      * The exact source update over @p dt, with phi (ghosted, per cell)
