@@ -28,10 +28,9 @@ namespace dilatant
       "top of the packing below it: its p_ss is held to at most the p_ss of "
       "the cell below, in the cell's share s. 'cell mean': phi_e = phi "
       "everywhere: a partly filled surface cell cannot carry its weight by "
-      "its solid pressure. Use 'packed part' with 'Transport = sharp "
-      "surface' and 'Cell pressure cap = cell weight', as the "
-      "avalanche scene does: then loose and dense layers end on the steady "
-      "flow within the mesh error (doc/model.md, 'Surface cells'; "
+      "its solid pressure. The avalanche scene uses 'packed part' with "
+      "'Transport = sharp surface' and 'Cell pressure cap = cell weight' "
+      "(doc/model.md, 'Surface cells'; measured against the defaults in "
       "doc/verification/inclined_plane_avalanche.md).");
 
     prm.declare_entry(
@@ -50,10 +49,9 @@ namespace dilatant
       "pressure the weight above its centre of the grains spread over their "
       "cells, as the discretisation spreads them (1/(1 + 2 f) on a uniform "
       "mesh under clear fluid), with the grains of the cell above; in the "
-      "share of that cell that has more grains on it, the p_ss below. "
-      "'cell below' over-loads a dense layer, 'linear profile' leaves a "
-      "loose one a lasting pore pressure; 'cell weight' is the avalanche "
-      "scene's (doc/model.md, 'Surface cells').");
+      "share of that cell that has more grains on it, the p_ss below. The "
+      "avalanche scene uses 'cell weight' (doc/model.md, 'Surface cells', "
+      "compares the three).");
 
       prm.declare_entry("Cell fill threshold",
                         format_number(physics::GranularRheology().surface_fill_threshold),
@@ -88,11 +86,8 @@ namespace dilatant
                         "neighbour on the far side), the rest its centre "
                         "differences. Continuous in the pressures, equal to "
                         "the centre difference from that ratio on, and "
-                        "exact for a packing at rest. Experimental: it "
-                        "changes neither the loose avalanche's late pore "
-                        "pressure nor, with 'Cell closures = packed "
-                        "part', the Newton failures of the dense ones "
-                        "(doc/model.md, \"Contact pressure\").");
+                        "exact for a packing at rest (doc/model.md, "
+                        "\"Contact pressure\", with its measured effect).");
 
       prm.declare_entry("Transport",
                         "upwind",
@@ -110,8 +105,9 @@ namespace dilatant
                         "the fill phi/phi_e = 'Outflow onset fill' "
                         "to 1 when full: a cell inside a packing (s ~ 0) is "
                         "the upwind cell. Conservative; needs 'Two-phase "
-                        "flow/Transport solid fraction' and gravity; the avalanche "
-                        "scene's (doc/model.md, 'Transport of phi').");
+                        "flow/Transport solid fraction' and gravity. The "
+                        "avalanche scene uses it (doc/model.md, 'Transport of "
+                        "phi').");
 
       prm.declare_entry("Outflow onset fill",
                         "0.9",
