@@ -45,11 +45,11 @@ namespace dilatant
 
 
   template <int dim>
-  typename DepositStatistics<dim>::Settings
+  DepositSettings
   DepositStatistics<dim>::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Deposit");
-    Settings settings;
+    DepositSettings settings;
     settings.report_front    = prm.get_bool("Report front");
     settings.solid_fraction  = prm.get_double("Solid fraction threshold");
     settings.front_thickness = prm.get_double("Front thickness");

@@ -79,11 +79,14 @@ namespace dilatant
         const auto flow_cell = dof_cell<dim>(cell, *state.flow_dofs);
         flow_values.reinit(flow_cell);
         const FEValuesExtractors::Vector solid(0), fluid(dim);
-        // Lagged: drag and convection too from the start of the step, so
-        // that a step is one linear solve.
-        const auto &velocities = flow.lagged_viscosity() ? *state.old : *state.iterate;
-        flow_values[solid].get_function_values(velocities, u_s);
-        flow_values[fluid].get_function_values(velocities, u_f);
+        // The solution the closures are evaluated with: the iterate, or
+        // with the lagged scheme the start of the step (viscosity, drag and
+        // convection alike, so that a step is one linear solve).
+        const bool lagged = flow.lagged_viscosity();
+        const TrilinosWrappers::MPI::Vector &closure_solution =
+          lagged ? *state.old : *state.iterate;
+        flow_values[solid].get_function_values(closure_solution, u_s);
+        flow_values[fluid].get_function_values(closure_solution, u_f);
         const bool inertia = flow.inertia != Inertia::off;
         if (inertia)
           {
@@ -110,16 +113,16 @@ namespace dilatant
         double solid_pressure = 0, packing_pressure = 0;
         if (flow.frictional_viscosity)
           {
-            const bool lagged = flow.lagged_viscosity();
             flow_values_gradients.reinit(flow_cell);
             flow_values_gradients[solid].get_function_symmetric_gradients(
-              lagged ? *state.old : *state.iterate, strain_rate);
+              closure_solution, strain_rate);
             // The iterate's compaction rate: its cell-mean divergence, or
             // with upwind ratios (passes after the first) its weighted face
-            // fluxes, computed with the ratios.
+            // fluxes, computed with the ratios. Lagged: none (p_s of the
+            // start of the step).
             double compaction = 0;
             if (lagged)
-              ;
+              compaction = 0;
             else if (c.contact && contact->upwind_weighted())
               {
                 const std::vector<double> &fluxes = contact->iterate_fluxes();

@@ -28,16 +28,16 @@ namespace dilatant
     prm.declare_entry("Report wall time",
                       "true",
                       Patterns::Bool(),
-                      "Whether the log shows after every step the progress "
-                      "(simulated time, percent of the end time, wall time "
-                      "so far and an estimate of the time left, from the "
-                      "mean rate so far) and at the end of the run the wall "
-                      "time of each phase (flow assembly, flow linear "
-                      "solves, transport, output and statistics; deal.II's "
-                      "TimerOutput, the largest over the ranks), and the "
-                      "statistics the wall time since the start of the run "
-                      "in a last column. Test scenes "
-                      "switch it off: wall times differ from run to run.");
+                      "Whether the run reports wall times: after every "
+                      "step a progress line in the log (simulated time, "
+                      "percent of the end time, wall time so far and the "
+                      "time left at the mean rate so far) and a last "
+                      "statistics column, the wall time since the start; at "
+                      "the end of the run the wall time of each phase (flow "
+                      "assembly, flow linear solves, transport, output and "
+                      "statistics; deal.II's TimerOutput, min/avg/max over "
+                      "the ranks). Test scenes switch it off: wall times "
+                      "differ from run to run.");
     TankGeometry<dim>::declare_parameters(prm);
     MeshRefinement::declare_parameters(prm);
     InitialState<dim>::declare_parameters(prm);

@@ -26,21 +26,19 @@ namespace dilatant
   class DepositStatistics : public Postprocessor<dim>
   {
   public:
-    using Settings = DepositSettings;
-
     static void
     declare_parameters(dealii::ParameterHandler &prm);
-    static Settings
+    static DepositSettings
     parse_parameters(dealii::ParameterHandler &prm);
 
-    explicit DepositStatistics(const Settings &settings)
+    explicit DepositStatistics(const DepositSettings &settings)
       : settings(settings)
     {}
     void
     execute(const StepRecord<dim> &, Statistics &, dealii::ConditionalOStream &) override;
 
   private:
-    const Settings settings;
+    const DepositSettings settings;
   };
 } // namespace dilatant
 
