@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 from statistics_file import read_statistics
+from dilatant_tools.parameters import read_entries  # noqa: F401 (used by the scripts)
 
 # Readings of the surface of a packing (doc/model.md, "Surface cells",
 # "Transport of phi"). The avalanche scene reads its surface cells as
@@ -48,27 +49,6 @@ def write_variant(path, scene, output_directory, entries):
                 f.write("subsection %s\n" % section)
             f.write("set %s = %s\n" % (entry, value))
             f.write("end\n" * len(sections))
-
-
-def read_entries(path, into=None, sections=()):
-    """The entries set in a parameter file, {"Subsection/Entry": value},
-    following 'include' (relative to the working directory, as the
-    executable reads it); later settings override earlier ones."""
-    into = {} if into is None else into
-    sections = list(sections)
-    with open(path) as f:
-        for line in f:
-            line = line.split("#", 1)[0].strip()
-            if line.startswith("include "):
-                read_entries(line[len("include "):].strip(), into, sections)
-            elif line.startswith("subsection "):
-                sections.append(line[len("subsection "):].strip())
-            elif line == "end":
-                sections.pop()
-            elif line.startswith("set "):
-                name, value = line[len("set "):].split("=", 1)
-                into["/".join(sections + [name.strip()])] = " ".join(value.split())
-    return into
 
 
 def same_value(a, b):

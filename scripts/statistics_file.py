@@ -1,24 +1,12 @@
-"""Read a statistics file of the executable: columns by their names."""
+"""Series of the avalanche study; the statistics reader of the package
+python/dilatant_tools."""
+import os
+import sys
+
 import numpy as np
 
-
-def read_statistics(path):
-    """Return {column name: numpy array} (numbers) or list (text columns)."""
-    names, rows = [], []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                names.append(line.split(":", 1)[1].strip())
-            elif line.strip():
-                rows.append(line.split())
-    columns = {}
-    for i, name in enumerate(names):
-        values = [row[i] for row in rows]
-        try:
-            columns[name] = np.array([float(v) for v in values])
-        except ValueError:
-            columns[name] = values
-    return columns
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from dilatant_tools.statistics import read_statistics  # noqa: E402,F401 (used by the scripts)
 
 
 def series_times(end_time):

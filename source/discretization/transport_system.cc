@@ -53,6 +53,22 @@ namespace dilatant
 
 
   template <int dim>
+  void
+  TransportSystem<dim>::set_solid_fraction(
+    const std::function<double(const BoundingBox<dim> &)> &cell_mean)
+  {
+    TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
+                                        dof_handler.get_communicator());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        owned[cell_dof(cell)] = cell_mean(cell->bounding_box());
+    owned.compress(VectorOperation::insert);
+    phi = owned;
+  }
+
+
+
+  template <int dim>
   double
   TransportSystem<dim>::solid_volume() const
   {

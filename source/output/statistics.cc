@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace dilatant
@@ -10,12 +12,34 @@ namespace dilatant
   namespace
   {
     constexpr unsigned int precision = 8;
+
+    /** A CSV field: quoted when it holds a comma or a quote. */
+    std::string
+    csv_field(const std::string &text)
+    {
+      if (text.find_first_of(",\"") == std::string::npos)
+        return text;
+      std::string quoted = "\"";
+      for (const char c : text)
+        quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+      return quoted + '"';
+    }
+
+    void
+    write_csv_rows(std::ostream &out, const std::vector<std::vector<std::string>> &rows,
+                   const std::size_t first, const std::size_t columns)
+    {
+      for (std::size_t r = first; r < rows.size(); ++r)
+        for (std::size_t c = 0; c < columns; ++c)
+          out << (c < rows[r].size() ? rows[r][c] : std::string()) << (c + 1 < columns ? ',' : '\n');
+    }
   }
 
   void
   Statistics::add(const std::string &column, const unsigned long long value)
   {
     table.add_value(column, value);
+    set_csv_value(column, std::to_string(value));
   }
 
 
@@ -28,6 +52,11 @@ namespace dilatant
     table.add_value(column, value);
     table.set_precision(column, precision);
     table.set_scientific(column, scientific);
+    std::ostringstream text;
+    if (scientific)
+      text << std::scientific;
+    text << std::setprecision(precision) << value;
+    set_csv_value(column, text.str());
   }
 
 
@@ -39,6 +68,53 @@ namespace dilatant
     std::string token = value.empty() ? "-" : value;
     std::replace(token.begin(), token.end(), ' ', '_');
     table.add_value(column, token);
+    set_csv_value(column, csv_field(token));
+  }
+
+
+
+  void
+  Statistics::set_csv_value(const std::string &column, const std::string &text)
+  {
+    const auto found = std::find(csv_columns.begin(), csv_columns.end(), column);
+    const std::size_t index = found - csv_columns.begin();
+    if (found == csv_columns.end())
+      csv_columns.push_back(column);
+    if (csv_rows.empty() || (index < csv_rows.back().size() && !csv_rows.back()[index].empty()))
+      csv_rows.emplace_back();
+    if (csv_rows.back().size() <= index)
+      csv_rows.back().resize(index + 1);
+    csv_rows.back()[index] = text;
+  }
+
+
+
+  void
+  Statistics::write_csv(const std::string &filename)
+  {
+    if (csv_columns_written == csv_columns.size() && csv_rows_written > 0)
+      {
+        std::ofstream out(filename, std::ios::app);
+        write_csv_rows(out, csv_rows, csv_rows_written, csv_columns.size());
+        if (!out)
+          throw std::runtime_error("Could not write the statistics file '" + filename + "'.");
+      }
+    else
+      {
+        const std::string temporary = filename + ".tmp";
+        {
+          std::ofstream out(temporary);
+          for (std::size_t c = 0; c < csv_columns.size(); ++c)
+            out << csv_field(csv_columns[c]) << (c + 1 < csv_columns.size() ? ',' : '\n');
+          write_csv_rows(out, csv_rows, 0, csv_columns.size());
+          if (!out)
+            throw std::runtime_error("Could not write the statistics file '" + temporary + "'.");
+        }
+        if (std::rename(temporary.c_str(), filename.c_str()) != 0)
+          throw std::runtime_error("Could not rename '" + temporary + "' to '" + filename + "'.");
+        csv_columns_written = csv_columns.size();
+      }
+    csv_rows_written = csv_rows.size();
   }
 
 

@@ -3,10 +3,19 @@
 #include <dilatant/postprocess/deposit_statistics.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
 
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/vector.hpp>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 
 namespace dilatant
 {
@@ -24,21 +33,30 @@ namespace dilatant
                       "(statistics column 'Front position (m)' and a log "
                       "line): the right edge of the last column of cells "
                       "whose deposit is thicker than 'Front thickness'. The "
-                      "deposit of a column of cells is the height of its "
-                      "cells with phi of at least 'Solid fraction "
-                      "threshold'. Needs 'Two-phase flow/Transport solid "
+                      "deposit height of a column of cells is the upper "
+                      "crossing of the phi = 'Solid fraction threshold' "
+                      "isoline, phi interpolated linearly between the cell "
+                      "centres. Needs 'Two-phase flow/Transport solid "
                       "fraction'; uniform meshes.");
     prm.declare_entry("Solid fraction threshold",
                       "0.25",
                       Double(0., 1.),
-                      "phi at and above which a cell belongs to the deposit "
-                      "(the isoline of the deposit profile). Must be > 0. "
+                      "phi of the isoline that bounds the deposit. Must be > 0. "
                       "Units: none.");
     prm.declare_entry("Front thickness",
                       "1e-3",
                       Double(0.),
                       "A column of cells is part of the front when its "
                       "deposit is thicker than this. Units: m.");
+    prm.declare_entry("Profile times",
+                      "",
+                      dealii::Patterns::List(Double(0.)),
+                      "Times at which the deposit profile (the height of "
+                      "every column of cells, as for the front) is written "
+                      "to 'deposit_profiles.csv' in the output directory, at "
+                      "the first step at or after each; the file names the "
+                      "step's time. Comma-separated, increasing. Needs "
+                      "'Two-phase flow/Transport solid fraction'. Units: s.");
     prm.leave_subsection();
   }
 
@@ -53,12 +71,101 @@ namespace dilatant
     settings.report_front    = prm.get_bool("Report front");
     settings.solid_fraction  = prm.get_double("Solid fraction threshold");
     settings.front_thickness = prm.get_double("Front thickness");
+    settings.profile_times   = dealii::Utilities::string_to_double(
+      dealii::Utilities::split_string_list(prm.get("Profile times")));
     require_entry(settings.solid_fraction > 0,
                   "Deposit/Solid fraction threshold",
                   prm.get("Solid fraction threshold"),
                   "must be > 0");
+    require_entry(std::is_sorted(settings.profile_times.begin(), settings.profile_times.end()),
+                  "Deposit/Profile times",
+                  prm.get("Profile times"),
+                  "must be increasing");
     prm.leave_subsection();
     return settings;
+  }
+
+
+
+  double
+  isoline_height(const std::vector<std::array<double, 3>> &cells, const double threshold)
+  {
+    for (std::size_t k = cells.size(); k-- > 0;)
+      if (cells[k][2] >= threshold)
+        {
+          if (k + 1 == cells.size())
+            return cells[k][1];
+          const double centre       = (cells[k][0] + cells[k][1]) / 2;
+          const double centre_above = (cells[k + 1][0] + cells[k + 1][1]) / 2;
+          return centre + (cells[k][2] - threshold) / (cells[k][2] - cells[k + 1][2]) *
+                            (centre_above - centre);
+        }
+    return 0;
+  }
+
+
+
+  template <int dim>
+  std::vector<DepositColumn>
+  DepositStatistics<dim>::profile(const TransportSystem<dim> &transport) const
+  {
+    const auto &phi  = transport.solid_fraction();
+    const auto &dofs = transport.get_dof_handler();
+    // The cells of each column, keyed by the column's right edge in units of
+    // 1e-9 m so that the cells of one column share it exactly: the left
+    // edge, then (bottom, top, phi) of each cell.
+    std::map<long long, std::vector<double>> local;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto [lower, upper] = cell->bounding_box().get_boundary_points();
+          auto &entries             = local[std::llround(upper[0] * 1e9)];
+          entries.insert(entries.end(),
+                         {lower[0], lower[dim - 1], upper[dim - 1], cell_value(phi, cell)});
+        }
+    std::map<long long, std::vector<std::array<double, 3>>> cells;
+    std::map<long long, double>                             left_edge;
+    for (const auto &part : dealii::Utilities::MPI::all_gather(dofs.get_communicator(), local))
+      for (const auto &[edge, entries] : part)
+        for (std::size_t i = 0; i < entries.size(); i += 4)
+          {
+            left_edge[edge] = entries[i];
+            cells[edge].push_back({{entries[i + 1], entries[i + 2], entries[i + 3]}});
+          }
+    std::vector<DepositColumn> columns;
+    for (auto &[edge, column] : cells)
+      {
+        std::sort(column.begin(), column.end());
+        columns.push_back(
+          {left_edge[edge], edge * 1e-9, isoline_height(column, settings.solid_fraction)});
+      }
+    return columns;
+  }
+
+
+
+  template <int dim>
+  void
+  DepositStatistics<dim>::write_profile(const double                      time,
+                                        const std::vector<DepositColumn> &columns)
+  {
+    std::ostringstream rows;
+    rows << std::setprecision(8);
+    for (const auto &column : columns)
+      rows << time << ',' << (column.x_left + column.x_right) / 2 << ',' << column.height
+           << '\n';
+    profile_rows += rows.str();
+    // The whole file through a temporary one, so that it is always complete.
+    const std::string temporary = profile_file + ".tmp";
+    {
+      std::ofstream out(temporary);
+      out << "Time (s),x (m),Deposit height (m)\n" << profile_rows;
+      if (!out)
+        throw std::runtime_error("Could not write '" + temporary + "'.");
+    }
+    if (std::rename(temporary.c_str(), profile_file.c_str()) != 0)
+      throw std::runtime_error("Could not rename '" + temporary + "' to '" + profile_file +
+                               "'.");
   }
 
 
@@ -69,33 +176,36 @@ namespace dilatant
                                   Statistics                 &statistics,
                                   dealii::ConditionalOStream &log)
   {
-    const auto &phi  = record.transport_system.solid_fraction();
-    const auto &dofs = record.transport_system.get_dof_handler();
-    // Deposit thickness by the right edge of its column of cells; the key
-    // is that edge in units of 1e-9 m, so that the cells of one column
-    // share it exactly.
-    std::map<long long, double> thickness;
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned() && cell_value(phi, cell) >= settings.solid_fraction)
-        {
-          const auto   box   = cell->bounding_box();
-          const double right = box.get_boundary_points().second[0];
-          thickness[std::llround(right * 1e9)] += box.side_length(dim - 1);
-        }
-    const auto all =
-      dealii::Utilities::MPI::all_gather(dofs.get_communicator(), thickness);
-    std::map<long long, double> columns;
-    for (const auto &part : all)
-      for (const auto &[edge, height] : part)
-        columns[edge] += height;
-    double front = 0;
-    for (const auto &[edge, height] : columns)
-      if (height > settings.front_thickness)
-        front = std::max(front, edge * 1e-9);
-
-    statistics.add("Front position (m)", front);
-    log << "      deposit: front at x = " << std::setprecision(4) << front << " m"
-        << std::setprecision(6) << std::endl;
+    const bool profile_due = profiles_written < settings.profile_times.size() &&
+                             record.time >= settings.profile_times[profiles_written] -
+                                              1e-9 * std::max(1., record.time);
+    if (!settings.report_front && !profile_due)
+      return;
+    const std::vector<DepositColumn> columns = profile(record.transport_system);
+    if (settings.report_front)
+      {
+        double front = 0;
+        for (const auto &column : columns)
+          if (column.height > settings.front_thickness)
+            front = std::max(front, column.x_right);
+        statistics.add("Front position (m)", front);
+        log << "      deposit: front at x = " << std::setprecision(4) << front << " m"
+            << std::setprecision(6) << std::endl;
+      }
+    if (profile_due)
+      {
+        // Every listed time this step has reached (steps may be longer than
+        // the interval between two listed times).
+        while (profiles_written < settings.profile_times.size() &&
+               record.time >=
+                 settings.profile_times[profiles_written] - 1e-9 * std::max(1., record.time))
+          ++profiles_written;
+        if (dealii::Utilities::MPI::this_mpi_process(
+              record.transport_system.get_dof_handler().get_communicator()) == 0)
+          write_profile(record.time, columns);
+        log << "      deposit: profile at t = " << record.time << " s -> deposit_profiles.csv"
+            << std::endl;
+      }
   }
 
   template class DepositStatistics<2>;

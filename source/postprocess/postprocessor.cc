@@ -16,7 +16,8 @@ namespace dilatant
                         const Probes<dim>            &probes,
                         const ReferenceSolution<dim> &reference,
                         const double                  initial_plastic_fraction,
-                        const DepositSettings        &deposit)
+                        const DepositSettings        &deposit,
+                        const std::string            &output_directory)
   {
     std::vector<std::unique_ptr<Postprocessor<dim>>> postprocessors;
     const bool contact_pressure = flow.uses_contact_pressure();
@@ -31,8 +32,9 @@ namespace dilatant
         std::make_unique<GranularStatistics<dim>>(initial_plastic_fraction, contact_pressure));
     if (reference.enabled())
       postprocessors.push_back(std::make_unique<ReferenceErrorStatistics<dim>>(reference));
-    if (deposit.report_front && flow.transport)
-      postprocessors.push_back(std::make_unique<DepositStatistics<dim>>(deposit));
+    if (deposit.enabled() && flow.transport)
+      postprocessors.push_back(
+        std::make_unique<DepositStatistics<dim>>(deposit, output_directory));
     return postprocessors;
   }
 
@@ -42,5 +44,6 @@ namespace dilatant
                         const Probes<2> &,
                         const ReferenceSolution<2> &,
                         const double,
-                        const DepositSettings &);
+                        const DepositSettings &,
+                        const std::string &);
 } // namespace dilatant

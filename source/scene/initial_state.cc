@@ -2,6 +2,9 @@
 #include <dilatant/input_error.h>
 #include <dilatant/scene/initial_state.h>
 
+#include <algorithm>
+#include <utility>
+
 namespace dilatant
 {
   using namespace dealii;
@@ -141,6 +144,32 @@ namespace dilatant
       return column.solid_fraction_at_depth(column_top - point[dim - 1]) *
              geometry.column_indicator(point);
     return column_solid_fraction * geometry.column_indicator(point);
+  }
+
+
+
+  template <int dim>
+  double
+  InitialState<dim>::cell_solid_fraction(const TankGeometry<dim> &geometry,
+                                         const BoundingBox<dim>  &cell) const
+  {
+    const auto [lower, upper] = cell.get_boundary_points();
+    // The column's share of the cell along x (its face) and y (its top).
+    double     share  = 1;
+    Point<dim> centre = cell.center();
+    for (const auto &[axis, edge] :
+         {std::pair<unsigned int, double>{0, geometry.column_length},
+          {dim - 1, geometry.column_height}})
+      {
+        const double inside = std::clamp(edge, lower[axis], upper[axis]) - lower[axis];
+        share *= inside / (upper[axis] - lower[axis]);
+        centre[axis] = lower[axis] + inside / 2;
+      }
+    if (share <= 0)
+      return 0;
+    if (share >= 1 - 1e-12)
+      return solid_fraction(geometry, cell.center());
+    return share * solid_fraction(geometry, centre);
   }
 
 

@@ -124,9 +124,9 @@ namespace dilatant
                         format_number(geometry.tank_length) + "] x [0, " +
                         format_number(geometry.tank_height) + "] m");
     const DepositSettings deposit = DepositStatistics<dim>::parse_parameters(prm);
-    require_entry(!deposit.report_front || two_phase_flow.transport,
-                  "Deposit/Report front",
-                  "true",
+    require_entry(!deposit.enabled() || two_phase_flow.transport,
+                  deposit.report_front ? "Deposit/Report front" : "Deposit/Profile times",
+                  deposit.report_front ? "true" : prm.get(std::vector<std::string>{"Deposit"}, "Profile times"),
                   "the deposit needs 'Two-phase flow/Transport solid fraction = true'");
     create_step_size_limits();
     postprocessors = create_postprocessors(two_phase_flow,
@@ -134,7 +134,8 @@ namespace dilatant
                                            probes,
                                            reference_solution,
                                            initial_state.initial_plastic_fraction,
-                                           deposit);
+                                           deposit,
+                                           output_directory);
 
     std::ostringstream prm_text, json_text;
     prm.print_parameters(prm_text, ParameterHandler::PRM);
@@ -322,7 +323,10 @@ namespace dilatant
       statistics.add("Wall time since the start (s)",
                      Utilities::MPI::max(wall_clock.wall_time(), comm));
     if (Utilities::MPI::this_mpi_process(comm) == 0)
-      statistics.write(output_directory + "/statistics");
+      {
+        statistics.write(output_directory + "/statistics");
+        statistics.write_csv(output_directory + "/statistics.csv");
+      }
     if (report_wall_time && step > 0)
       report_progress(time);
   }

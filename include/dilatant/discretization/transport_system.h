@@ -3,12 +3,15 @@
 
 #include <dilatant/discretization/solid_face_fluxes.h>
 
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_dgq.h>
 #include <deal.II/lac/trilinos_vector.h>
+
+#include <functional>
 
 namespace dilatant
 {
@@ -48,6 +51,11 @@ namespace dilatant
     /** Set phi to @p solid_fraction at the cell centres. */
     void
     interpolate_solid_fraction(const dealii::Function<dim> &solid_fraction);
+
+    /** Set phi of every cell to @p cell_mean of its bounding box. */
+    void
+    set_solid_fraction(
+      const std::function<double(const dealii::BoundingBox<dim> &)> &cell_mean);
 
     /** Integral of phi over the domain: solid volume (per unit width in 2D). */
     double

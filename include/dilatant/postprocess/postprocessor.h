@@ -91,8 +91,9 @@ namespace dilatant
    * solve always; the transport with 'Transport solid fraction'; the
    * probes where points are listed; the packing with dilatancy, p_ss or the
    * contact pressure; the reference errors with a 'Reference solution';
-   * the deposit front with 'Deposit/Report front' (@p deposit: its
-   * settings).
+   * the deposit front and profiles with 'Deposit/Report front' or
+   * 'Deposit/Profile times' (@p deposit: its settings; the profiles go to
+   * @p output_directory).
    */
   template <int dim>
   std::vector<std::unique_ptr<Postprocessor<dim>>>
@@ -101,7 +102,8 @@ namespace dilatant
                         const Probes<dim>             &probes,
                         const ReferenceSolution<dim>  &reference,
                         const double                   initial_plastic_fraction,
-                        const DepositSettings         &deposit);
+                        const DepositSettings         &deposit,
+                        const std::string             &output_directory);
 } // namespace dilatant
 
 #endif

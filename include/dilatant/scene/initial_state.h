@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/function.h>
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
@@ -62,6 +63,18 @@ namespace dilatant
     double
     solid_fraction(const TankGeometry<dim>  &geometry,
                    const dealii::Point<dim> &point) const;
+
+    /**
+     * The mean solid fraction over a cell of the column scene (no 'Solid
+     * fraction function'), given by its bounding box @p cell: in a cell
+     * inside or outside the column phi_0 at its centre; in a cell the column's
+     * top or face cuts, the column's share of the cell times phi_0 at the
+     * centre of that share, so that the column holds its solid volume on
+     * any mesh.
+     */
+    double
+    cell_solid_fraction(const TankGeometry<dim>        &geometry,
+                        const dealii::BoundingBox<dim> &cell) const;
 
     /** The same as a deal.II Function, for interpolation. */
     class SolidFraction : public dealii::Function<dim>
