@@ -23,6 +23,16 @@ foreach(_prm ${_invalid_files})
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_rejected.cmake)
 endforeach()
 
+# Every scene the repository ships passes --validate (entries renamed or
+# removed in the code show up here).
+file(GLOB _scenes ${CMAKE_SOURCE_DIR}/prm/*.prm ${CMAKE_SOURCE_DIR}/prm/*/*.prm
+     ${CMAKE_SOURCE_DIR}/benchmarks/*/*.prm)
+foreach(_prm ${_scenes})
+  file(RELATIVE_PATH _name ${CMAKE_SOURCE_DIR} ${_prm})
+  add_test(NAME scenes/${_name} COMMAND $<TARGET_FILE:dilatant> --validate ${_prm}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+
 # Valid input whose run cannot finish: exit code 1, the cause named, the
 # last good state on disk (see cmake/check_failed_run.cmake).
 file(GLOB _failing_files ${CMAKE_CURRENT_SOURCE_DIR}/failing/*.prm)
