@@ -40,7 +40,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pailha_measurements import read_measurements
+import dilatant_path  # noqa: F401
+from dilatant_tools.measurements import read_measurements
 from scene_variant import AVALANCHE_STEPPING, plastic_fraction_for, describe_surface, run_cached, surface_variant
 from statistics_file import read_statistics, series_times, write_series
 

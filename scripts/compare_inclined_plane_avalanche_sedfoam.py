@@ -43,7 +43,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pailha_measurements import read_series
+import dilatant_path  # noqa: F401
+from dilatant_tools.measurements import read_series
 from scene_variant import AVALANCHE_STEPPING, CELL_MEANS, SCENE_SURFACE, run_cached
 from statistics_file import read_statistics
 

@@ -17,7 +17,7 @@ a PNG.
       MEASUREMENTS [build/dilatant] [png] [work directory]
 
 MEASUREMENTS: the directory of the measured series (see
-scripts/pailha_measurements.py). The surface flags of
+python/dilatant_tools/measurements.py). The surface flags of
 scripts/plot_inclined_plane_avalanche.py (--help lists them) choose the
 reading of the surface; without one the scene's. Runs are kept in the
 work directory and reused (scene_variant.run_cached).
@@ -34,7 +34,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pailha_measurements import read_measurements
+import dilatant_path  # noqa: F401
+from dilatant_tools.measurements import read_measurements
 from scene_variant import AVALANCHE_STEPPING, plastic_fraction_for, run_cached, surface_variant
 from statistics_file import read_statistics
 

@@ -28,7 +28,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from field_file import cell_rows, output_at, weight_above_centres
+import dilatant_path  # noqa: F401
+from dilatant_tools.fields import cell_rows, output_at, weight_above_centres
 from scene_variant import AVALANCHE_STEPPING, PACKED_SURFACE, run_cached
 from statistics_file import read_statistics
 

@@ -20,7 +20,8 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
 from statistics_file import read_statistics
-import terzaghi_series as series
+import dilatant_path  # noqa: F401
+import dilatant_tools.terzaghi as series
 
 root = os.path.dirname(here)
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")

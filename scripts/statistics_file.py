@@ -1,11 +1,8 @@
 """Series of the avalanche study; the statistics reader of the package
 python/dilatant_tools."""
-import os
-import sys
-
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import dilatant_path  # noqa: F401
 from dilatant_tools.statistics import read_statistics  # noqa: E402,F401 (used by the scripts)
 
 
