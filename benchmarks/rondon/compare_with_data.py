@@ -86,6 +86,15 @@ def end_time(runs):
     return max(float(r["entries"]["Time stepping/End time"]) for r in runs)
 
 
+def save_time_series(fig, ax, runs, label, png):
+    ax.set_xlabel("time after release (s)")
+    ax.set_ylabel(label)
+    ax.set_xlim(0, end_time(runs))
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+
+
 def plot_front(runs, out):
     fig, ax = plt.subplots(figsize=(6, 4))
     for run in runs:
@@ -93,12 +102,7 @@ def plot_front(runs, out):
         ax.plot(s["Time (s)"], 100 * s["Front position (m)"], color=c, label=run["case"] + ", model")
         ax.plot(run["data"]["front"]["time"], run["data"]["front"]["length"], "o", color=c,
                 mfc="none", label=run["case"] + ", Rondon et al. (2011)")
-    ax.set_xlabel("time after release (s)")
-    ax.set_ylabel("front position (cm)")
-    ax.set_xlim(0, end_time(runs))
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out + "/rondon_front.png", dpi=120)
+    save_time_series(fig, ax, runs, "front position (cm)", out + "/rondon_front.png")
 
 
 def plot_pressure(runs, out):
@@ -111,12 +115,8 @@ def plot_pressure(runs, out):
         ax.plot(run["data"]["pressure"]["time"], run["data"]["pressure"]["pressure"], "o",
                 color=c, mfc="none", label=run["case"] + ", Rondon et al. (2011)")
     ax.axhline(0, color="0.6", lw=0.5)
-    ax.set_xlabel("time after release (s)")
-    ax.set_ylabel("basal excess pore pressure (Pa)")
-    ax.set_xlim(0, end_time(runs))
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out + "/rondon_pressure.png", dpi=120)
+    save_time_series(fig, ax, runs, "basal excess pore pressure (Pa)",
+                     out + "/rondon_pressure.png")
 
 
 def plot_profiles(runs, out):
