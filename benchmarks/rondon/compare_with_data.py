@@ -21,11 +21,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from dilatant_tools import fields  # noqa: E402
 from dilatant_tools.measurements import DATA, read_table  # noqa: E402
 from dilatant_tools.parameters import read_entries, read_points  # noqa: E402
 from dilatant_tools.statistics import read_csv  # noqa: E402
 
 COLOURS = {"dense": "tab:blue", "loose": "tab:red"}
+# The front of any grains, beside the deposit's ('Deposit/Solid fraction
+# threshold' of the run): a column of cells counts where the phi = 0.1
+# isoline lies higher than 'Deposit/Front thickness'. From the field outputs.
+DILUTE_THRESHOLD = 0.1
 
 
 def read_run(case, run):
@@ -40,8 +45,12 @@ def read_run(case, run):
             "pressure": read_table("%s/%s_pressure.tsv" % (folder, case)),
             "profiles": {float(os.path.basename(p)[len(case) + len("_profile_t"):-len("s.tsv")]): read_table(p)
                          for p in glob.glob("%s/%s_profile_t*s.tsv" % (folder, case))}}
+    thickness = float(entries["Deposit/Front thickness"])
+    dilute = [(t, fields.front(*fields.cell_centres(f, "solid_fraction"), DILUTE_THRESHOLD,
+                               thickness)) for t, f in fields.outputs(run)]
     return {"case": case, "entries": entries, "statistics": statistics,
-            "profiles": profiles, "probes": probes, "data": data}
+            "profiles": profiles, "probes": probes, "data": data,
+            "dilute_front": np.array(dilute)}
 
 
 def probe_column(run, point):
@@ -60,10 +69,16 @@ def differences(run):
     t, end = s["Time (s)"], s["Time (s)"][-1]
     rows = []
     front = data["front"]
+    threshold = run["entries"]["Deposit/Solid fraction threshold"]
+    dilute = run["dilute_front"]
     for time, length in zip(front["time"], front["length"]):
         if time <= end:
             model = 100 * np.interp(time, t, s["Front position (m)"])
-            rows.append((run["case"], "front at %.2f s (cm)" % time, length, model))
+            rows.append((run["case"], "front at %.2f s (cm), phi %s" % (time, threshold),
+                         length, model))
+            if time <= dilute[-1, 0]:
+                rows.append((run["case"], "front at %.2f s (cm), phi %g" % (time, DILUTE_THRESHOLD),
+                             None, 100 * np.interp(time, dilute[:, 0], dilute[:, 1])))
     pressure = data["pressure"]
     reached = pressure["time"] <= end
     if reached.any():
@@ -99,7 +114,10 @@ def plot_front(runs, out):
     fig, ax = plt.subplots(figsize=(6, 4))
     for run in runs:
         c, s = COLOURS[run["case"]], run["statistics"]
-        ax.plot(s["Time (s)"], 100 * s["Front position (m)"], color=c, label=run["case"] + ", model")
+        ax.plot(s["Time (s)"], 100 * s["Front position (m)"], color=c,
+                label="%s, model, phi %s" % (run["case"], run["entries"]["Deposit/Solid fraction threshold"]))
+        ax.plot(run["dilute_front"][:, 0], 100 * run["dilute_front"][:, 1], "--", color=c,
+                label="%s, model, phi %g" % (run["case"], DILUTE_THRESHOLD))
         ax.plot(run["data"]["front"]["time"], run["data"]["front"]["length"], "o", color=c,
                 mfc="none", label=run["case"] + ", Rondon et al. (2011)")
     save_time_series(fig, ax, runs, "front position (cm)", out + "/rondon_front.png")

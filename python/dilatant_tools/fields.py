@@ -53,3 +53,46 @@ def weight_above_centres(phi, height, weight_per_phi):
     (rho_s - rho_f) g cos(theta)."""
     weight = weight_per_phi * height * np.asarray(phi)
     return weight / 2 + np.concatenate((np.cumsum(weight[::-1])[::-1][1:], [0.]))
+
+
+def cell_centres(path, name, points_per_cell=9):
+    """x, y and the named field at the centre of every cell of one .vtu file
+    (the middle point of each 3 x 3 patch, as cell_rows)."""
+    arrays = read_arrays(path)
+    middle = points_per_cell // 2
+    points = arrays["points"][middle::points_per_cell]
+    return points[:, 0], points[:, 1], arrays[name][middle::points_per_cell]
+
+
+def outputs(run_directory):
+    """[(time, path of the rank-0 .vtu file)] of every field output of a run
+    (one rank: runs on more ranks need all their .vtu files)."""
+    pvd = open(run_directory + "/fields.pvd").read()
+    return [(float(t), "%s/%s.0.vtu" % (run_directory, f)) for t, f in re.findall(
+        r'<DataSet timestep="([^"]+)"[^>]* file="([^"]+)\.pvtu"', pvd)]
+
+
+def front(x, y, phi, threshold, thickness):
+    """The deposit front as the executable reports it (Deposit/Report front):
+    the right edge of the last column of cells whose phi = threshold isoline
+    (phi linear between cell centres, the upper crossing) lies higher than
+    thickness; x, y, phi at the cell centres of a uniform mesh."""
+    xs = np.unique(np.round(x, 10))
+    dx = xs[1] - xs[0]
+    result = 0.
+    for xc in xs:
+        column = np.abs(x - xc) < 1e-9
+        order = np.argsort(y[column])
+        heights, values = y[column][order], phi[column][order]
+        above = np.nonzero(values >= threshold)[0]
+        if len(above) == 0:
+            continue
+        k = above[-1]
+        dy = heights[1] - heights[0]
+        if k + 1 == len(values):
+            height = heights[k] + dy / 2
+        else:
+            height = heights[k] + (values[k] - threshold) / (values[k] - values[k + 1]) * dy
+        if height > thickness:
+            result = max(result, xc + dx / 2)
+    return result
