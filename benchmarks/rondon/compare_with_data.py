@@ -138,29 +138,29 @@ def plot_pressure(runs, out):
 
 
 def plot_profiles(runs, out):
-    fig, axes = plt.subplots(len(runs), 1, figsize=(7, 2.6 * len(runs)), squeeze=False)
+    fig, axes = plt.subplots(len(runs), 1, figsize=(7, 2.8 * len(runs)), squeeze=False)
     for ax, run in zip(axes[:, 0], runs):
-        profiles, c = run["profiles"], COLOURS[run["case"]]
+        profiles = run["profiles"]
         times = sorted(run["data"]["profiles"])
-        shades = np.linspace(0.35, 1, max(len(times), 1))
-        for time, shade in zip(times, shades):
+        colours = plt.cm.viridis(np.linspace(0, 0.9, max(len(times), 1)))
+        taken = np.unique(profiles["Time (s)"]) if profiles is not None else []
+        for time, colour in zip(times, colours):
             data = run["data"]["profiles"][time]
-            ax.plot(100 * data["X"], 100 * data["Y"], "o", ms=3, mfc="none",
-                    color=plt.cm.Greys(shade))
-            if profiles is None:
-                continue
-            taken = np.unique(profiles["Time (s)"])
-            near = taken[np.argmin(np.abs(taken - time))] if len(taken) else None
-            if near is not None and abs(near - time) < 0.05 * max(time, 1):
-                rows = profiles["Time (s)"] == near
+            ax.plot(100 * data["X"], 100 * data["Y"], "o", ms=3, mfc="none", color=colour,
+                    label="data, %g s" % time)
+            near = [t for t in taken if abs(t - time) < 0.05 * max(time, 1)]
+            if near:
+                rows = profiles["Time (s)"] == near[0]
                 ax.plot(100 * profiles["x (m)"][rows], 100 * profiles["Deposit height (m)"][rows],
-                        color=plt.cm.Greys(shade), label="model, %.2f s (data: circles)" % near)
-        ax.set_title(run["case"] + " column: deposit profiles", fontsize=9)
+                        color=colour, label="model, %.2f s" % near[0])
+        ax.set_title("%s column: deposit profiles (model: phi = %s isoline)"
+                     % (run["case"], run["entries"]["Deposit/Solid fraction threshold"]),
+                     fontsize=9)
         ax.set_xlabel("x (cm)")
         ax.set_ylabel("height (cm)")
         ax.set_xlim(0, 25)
         ax.set_ylim(0, 6)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     fig.savefig(out + "/rondon_profiles.png", dpi=120)
 
