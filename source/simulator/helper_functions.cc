@@ -161,11 +161,21 @@ namespace dilatant
     std::string saved = last_fields_file;
     if (saved == "-")
       saved = write_fields(last_recorded_time, shown_flow(flow_old));
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      write_statistics_table();
     throw std::runtime_error(
       std::string(failure.what()) +
       (cuts > 0 ? " (after " + std::to_string(cuts) + " step cuts)" : std::string()) +
       " The run stops; the last good state, t = " + format_number(last_recorded_time) +
       " s, is in '" + output_directory + "/" + saved + "' and the statistics.");
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::write_statistics_table()
+  {
+    statistics.write(output_directory + "/statistics");
+    statistics_table_written = wall_clock.wall_time();
   }
 
   template class Simulator<2>;

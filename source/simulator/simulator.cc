@@ -324,8 +324,14 @@ namespace dilatant
                      Utilities::MPI::max(wall_clock.wall_time(), comm));
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
-        statistics.write(output_directory + "/statistics");
+        // The CSV grows by a row; the text table is rewritten whole, so only
+        // with a field output, at the end and every 10 s of wall time: a
+        // rewrite costs about 2 us per row, some 250 s over a 15,000-step
+        // run if it were rewritten every step.
         statistics.write_csv(output_directory + "/statistics.csv");
+        if (step == 0 || fields_file != "-" || time_step_control.finished(time) ||
+            wall_clock.wall_time() > statistics_table_written + 10)
+          write_statistics_table();
       }
     if (report_wall_time && step > 0)
       report_progress(time);

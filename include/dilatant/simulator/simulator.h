@@ -167,12 +167,17 @@ namespace dilatant
      *  with where that state is. */
     [[noreturn]] void
     stop_with_last_good_state(const std::exception &failure, const unsigned int cuts);
+    /** Rewrite the statistics text table (rank 0). */
+    void
+    write_statistics_table();
 
     MPI_Comm                   comm;
     dealii::ConditionalOStream log;
     /** Wall time by phase, and since the run began ('Report wall time'). */
     dealii::TimerOutput timer;
     dealii::Timer       wall_clock;
+    /** Wall time (s) at which the text table was last written (rank 0). */
+    double statistics_table_written = -1;
     bool                report_wall_time = true;
 
     std::string output_directory;
