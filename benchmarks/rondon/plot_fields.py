@@ -6,31 +6,23 @@ fraction, excess pore pressure and solid speed, with the basal probes.
 
 RUN_DIRECTORY is the run's 'Output directory'; TIME (s) picks the field
 output nearest to it (fields.pvd). Needs Debian's python3-meshio."""
-import re
+import os
 import sys
-import xml.etree.ElementTree as ElementTree
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import matplotlib  # noqa: E402
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import matplotlib.tri as tri
-import meshio
-import numpy as np
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.tri as tri  # noqa: E402
+import numpy as np  # noqa: E402
 
-
-def nearest_output(run, time):
-    datasets = ElementTree.parse(run + "/fields.pvd").getroot().iter("DataSet")
-    times_files = [(float(d.get("timestep")), d.get("file")) for d in datasets]
-    t, pvtu = min(times_files, key=lambda tf: abs(tf[0] - time))
-    # One piece per rank: read and join them.
-    pieces = re.findall(r'Source="([^"]+)"', open(run + "/" + pvtu).read())
-    folder = (run + "/" + pvtu).rsplit("/", 1)[0]
-    return t, [meshio.read(folder + "/" + p) for p in pieces]
+from dilatant_tools import fields as field_files  # noqa: E402
 
 
 def main():
     run, time, png = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-    t, meshes = nearest_output(run, time)
+    t, pvtu = min(field_files.outputs(run), key=lambda o: abs(o[0] - time))
+    meshes = field_files.pieces(pvtu)
     points = np.vstack([m.points for m in meshes])
     data = {k: np.concatenate([m.point_data[k] for m in meshes]) for k in meshes[0].point_data}
     speed = np.linalg.norm(data["solid_velocity"][:, :2], axis=1)

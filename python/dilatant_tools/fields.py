@@ -1,6 +1,8 @@
 """Read the field output of the executable (.vtu, one file per rank): the
 value of each field at the centre of every cell."""
+import os
 import re
+import xml.etree.ElementTree as ElementTree
 
 import meshio
 import numpy as np
@@ -36,14 +38,26 @@ def cell_rows(path, names, points_per_cell=9):
     return np.array(rows).T
 
 
+def outputs(run_directory):
+    """[(time, path of the .pvtu record)] of every field output of a run,
+    from its fields.pvd."""
+    datasets = ElementTree.parse(run_directory + "/fields.pvd").getroot().iter("DataSet")
+    return [(float(d.get("timestep")), os.path.join(run_directory, d.get("file")))
+            for d in datasets]
+
+
+def pieces(pvtu):
+    """The .vtu files of one field output (one per rank), read by meshio."""
+    folder = os.path.dirname(pvtu)
+    return [meshio.read(os.path.join(folder, p))
+            for p in re.findall(r'Source="([^"]+)"', open(pvtu).read())]
+
+
 def output_at(run_directory, time):
-    """The field output of a run nearest to time, from its fields.pvd:
-    (path of the rank-0 .vtu file, its time)."""
-    pvd = open(run_directory + "/fields.pvd").read()
-    outputs = [(float(t), f) for t, f in re.findall(
-        r'<DataSet timestep="([^"]+)"[^>]* file="([^"]+)\.pvtu"', pvd)]
-    t, name = min(outputs, key=lambda o: abs(o[0] - time))
-    return "%s/%s.0.vtu" % (run_directory, name), t
+    """The field output of a run nearest to time: (path of the rank-0 .vtu
+    file, its time)."""
+    t, pvtu = min(outputs(run_directory), key=lambda o: abs(o[0] - time))
+    return pvtu[:-len(".pvtu")] + ".0.vtu", t
 
 
 def weight_above_centres(phi, height, weight_per_phi):
@@ -55,21 +69,15 @@ def weight_above_centres(phi, height, weight_per_phi):
     return weight / 2 + np.concatenate((np.cumsum(weight[::-1])[::-1][1:], [0.]))
 
 
-def cell_centres(path, name, points_per_cell=9):
-    """x, y and the named field at the centre of every cell of one .vtu file
-    (the middle point of each 3 x 3 patch, as cell_rows)."""
-    arrays = read_arrays(path)
+def cell_centres(pvtu, name, points_per_cell=9):
+    """x, y and the named field at the centre of every cell of one field
+    output (all ranks' pieces; the middle point of each 3 x 3 patch, as
+    cell_rows)."""
+    meshes = pieces(pvtu)
     middle = points_per_cell // 2
-    points = arrays["points"][middle::points_per_cell]
-    return points[:, 0], points[:, 1], arrays[name][middle::points_per_cell]
-
-
-def outputs(run_directory):
-    """[(time, path of the rank-0 .vtu file)] of every field output of a run
-    (one rank: runs on more ranks need all their .vtu files)."""
-    pvd = open(run_directory + "/fields.pvd").read()
-    return [(float(t), "%s/%s.0.vtu" % (run_directory, f)) for t, f in re.findall(
-        r'<DataSet timestep="([^"]+)"[^>]* file="([^"]+)\.pvtu"', pvd)]
+    points = np.vstack([m.points[middle::points_per_cell] for m in meshes])
+    values = np.concatenate([m.point_data[name][middle::points_per_cell] for m in meshes])
+    return points[:, 0], points[:, 1], values
 
 
 def front(x, y, phi, threshold, thickness):

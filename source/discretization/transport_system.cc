@@ -8,7 +8,6 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
-#include <deal.II/numerics/vector_tools.h>
 
 #include <limits>
 
@@ -35,19 +34,6 @@ namespace dilatant
     phi.reinit(dof_handler.locally_owned_dofs(),
                relevant,
                dof_handler.get_communicator());
-  }
-
-
-
-  template <int dim>
-  void
-  TransportSystem<dim>::interpolate_solid_fraction(
-    const Function<dim> &solid_fraction)
-  {
-    TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
-                                        dof_handler.get_communicator());
-    VectorTools::interpolate(dof_handler, solid_fraction, owned);
-    phi = owned;
   }
 
 

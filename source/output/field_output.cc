@@ -1,12 +1,10 @@
 #include <dilatant/output/field_output.h>
+#include <dilatant/output/output_directory.h>
 
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/base/mpi.h>
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 namespace dilatant
 {
@@ -77,15 +75,8 @@ namespace dilatant
 
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
-        // Write the record through a rename: the file on disk stays whole.
-        const std::string pvd = directory + "/fields.pvd";
-        {
-          std::ofstream out(pvd + ".tmp");
-          DataOutBase::write_pvd_record(out, records);
-          if (!out)
-            throw std::runtime_error("Could not write '" + pvd + ".tmp'.");
-        }
-        std::rename((pvd + ".tmp").c_str(), pvd.c_str());
+        write_whole_file(directory + "/fields.pvd",
+                         [this](std::ostream &out) { DataOutBase::write_pvd_record(out, records); });
       }
 
     written_once = true;

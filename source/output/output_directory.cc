@@ -3,7 +3,10 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <unistd.h>
 
 namespace dilatant
@@ -73,5 +76,21 @@ namespace dilatant
     failure = dealii::Utilities::MPI::broadcast(comm, failure, 0);
     if (!failure.empty())
       reject(directory, failure);
+  }
+
+
+
+  void
+  write_whole_file(const std::string &filename, const std::function<void(std::ostream &)> &write)
+  {
+    const std::string temporary = filename + ".tmp";
+    {
+      std::ofstream out(temporary);
+      write(out);
+      if (!out)
+        throw std::runtime_error("Could not write '" + temporary + "'.");
+    }
+    if (std::rename(temporary.c_str(), filename.c_str()) != 0)
+      throw std::runtime_error("Could not rename '" + temporary + "' to '" + filename + "'.");
   }
 } // namespace dilatant

@@ -1,7 +1,7 @@
+#include <dilatant/output/output_directory.h>
 #include <dilatant/output/statistics.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -101,17 +101,11 @@ namespace dilatant
       }
     else
       {
-        const std::string temporary = filename + ".tmp";
-        {
-          std::ofstream out(temporary);
+        write_whole_file(filename, [this](std::ostream &out) {
           for (std::size_t c = 0; c < csv_columns.size(); ++c)
             out << csv_field(csv_columns[c]) << (c + 1 < csv_columns.size() ? ',' : '\n');
           write_csv_rows(out, csv_rows, 0, csv_columns.size());
-          if (!out)
-            throw std::runtime_error("Could not write the statistics file '" + temporary + "'.");
-        }
-        if (std::rename(temporary.c_str(), filename.c_str()) != 0)
-          throw std::runtime_error("Could not rename '" + temporary + "' to '" + filename + "'.");
+        });
         csv_columns_written = csv_columns.size();
       }
     csv_rows_written = csv_rows.size();
@@ -122,17 +116,8 @@ namespace dilatant
   void
   Statistics::write(const std::string &filename) const
   {
-    const std::string temporary = filename + ".tmp";
-    {
-      std::ofstream out(temporary);
-      table.write_text(out,
-                       dealii::TableHandler::table_with_separate_column_description);
-      if (!out)
-        throw std::runtime_error("Could not write the statistics file '" +
-                                 temporary + "'.");
-    }
-    if (std::rename(temporary.c_str(), filename.c_str()) != 0)
-      throw std::runtime_error("Could not rename '" + temporary + "' to '" +
-                               filename + "'.");
+    write_whole_file(filename, [this](std::ostream &out) {
+      table.write_text(out, dealii::TableHandler::table_with_separate_column_description);
+    });
   }
 } // namespace dilatant

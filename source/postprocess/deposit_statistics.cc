@@ -1,5 +1,6 @@
 #include <dilatant/discretization/cell_field.h>
 #include <dilatant/input_error.h>
+#include <dilatant/output/output_directory.h>
 #include <dilatant/postprocess/deposit_statistics.h>
 
 #include <deal.II/base/mpi.h>
@@ -10,12 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 
 namespace dilatant
 {
@@ -155,17 +153,9 @@ namespace dilatant
       rows << time << ',' << (column.x_left + column.x_right) / 2 << ',' << column.height
            << '\n';
     profile_rows += rows.str();
-    // The whole file through a temporary one, so that it is always complete.
-    const std::string temporary = profile_file + ".tmp";
-    {
-      std::ofstream out(temporary);
+    write_whole_file(profile_file, [this](std::ostream &out) {
       out << "Time (s),x (m),Deposit height (m)\n" << profile_rows;
-      if (!out)
-        throw std::runtime_error("Could not write '" + temporary + "'.");
-    }
-    if (std::rename(temporary.c_str(), profile_file.c_str()) != 0)
-      throw std::runtime_error("Could not rename '" + temporary + "' to '" + profile_file +
-                               "'.");
+    });
   }
 
 
@@ -176,9 +166,13 @@ namespace dilatant
                                   Statistics                 &statistics,
                                   dealii::ConditionalOStream &log)
   {
-    const bool profile_due = profiles_written < settings.profile_times.size() &&
-                             record.time >= settings.profile_times[profiles_written] -
-                                              1e-9 * std::max(1., record.time);
+    // Whether this step reached the next listed time (to round-off).
+    const auto next_time_reached = [&]() {
+      return profiles_written < settings.profile_times.size() &&
+             record.time >=
+               settings.profile_times[profiles_written] - 1e-9 * std::max(1., record.time);
+    };
+    const bool profile_due = next_time_reached();
     if (!settings.report_front && !profile_due)
       return;
     const std::vector<DepositColumn> columns = profile(record.transport_system);
@@ -196,9 +190,7 @@ namespace dilatant
       {
         // Every listed time this step has reached (steps may be longer than
         // the interval between two listed times).
-        while (profiles_written < settings.profile_times.size() &&
-               record.time >=
-                 settings.profile_times[profiles_written] - 1e-9 * std::max(1., record.time))
+        while (next_time_reached())
           ++profiles_written;
         if (dealii::Utilities::MPI::this_mpi_process(
               record.transport_system.get_dof_handler().get_communicator()) == 0)

@@ -138,8 +138,6 @@ namespace dilatant
   InitialState<dim>::solid_fraction(const TankGeometry<dim> &geometry,
                                     const Point<dim>        &point) const
   {
-    if (solid_fraction_function)
-      return solid_fraction_function->value(point);
     if (is_lithostatic())
       return column.solid_fraction_at_depth(column_top - point[dim - 1]) *
              geometry.column_indicator(point);
@@ -153,6 +151,8 @@ namespace dilatant
   InitialState<dim>::cell_solid_fraction(const TankGeometry<dim> &geometry,
                                          const BoundingBox<dim>  &cell) const
   {
+    if (solid_fraction_function)
+      return solid_fraction_function->value(cell.center());
     const auto [lower, upper] = cell.get_boundary_points();
     // The column's share of the cell along x (its face) and y (its top).
     double     share  = 1;
@@ -167,30 +167,12 @@ namespace dilatant
       }
     if (share <= 0)
       return 0;
-    if (share >= 1 - 1e-12)
+    if (share >= 1 - 1e-12) // a whole cell: the profile at its centre
       return solid_fraction(geometry, cell.center());
     return share * solid_fraction(geometry, centre);
   }
 
 
-
-  template <int dim>
-  InitialState<dim>::SolidFraction::SolidFraction(
-    const InitialState      &state,
-    const TankGeometry<dim> &geometry)
-    : state(state)
-    , geometry(geometry)
-  {}
-
-
-
-  template <int dim>
-  double
-  InitialState<dim>::SolidFraction::value(const Point<dim> &point,
-                                          const unsigned int) const
-  {
-    return state.solid_fraction(geometry, point);
-  }
 
   template class InitialState<2>;
 } // namespace dilatant

@@ -74,13 +74,9 @@ namespace dilatant
     if (packing_surface.sharp_transport)
       transport_system.set_sharp_surface(two_phase_flow.gravity_vector(),
                                          packing_surface.outflow_onset_fill);
-    if (initial_state.solid_fraction_function)
-      transport_system.interpolate_solid_fraction(
-        typename InitialState<dim>::SolidFraction(initial_state, geometry));
-    else
-      transport_system.set_solid_fraction([this](const BoundingBox<dim> &cell) {
-        return initial_state.cell_solid_fraction(geometry, cell);
-      });
+    transport_system.set_solid_fraction([this](const BoundingBox<dim> &cell) {
+      return initial_state.cell_solid_fraction(geometry, cell);
+    });
     granular.initialize(transport_system, initial_state.initial_plastic_fraction);
   }
 

@@ -124,9 +124,10 @@ namespace dilatant
                         format_number(geometry.tank_length) + "] x [0, " +
                         format_number(geometry.tank_height) + "] m");
     const DepositSettings deposit = DepositStatistics<dim>::parse_parameters(prm);
+    const std::string deposit_entry = deposit.report_front ? "Report front" : "Profile times";
     require_entry(!deposit.enabled() || two_phase_flow.transport,
-                  deposit.report_front ? "Deposit/Report front" : "Deposit/Profile times",
-                  deposit.report_front ? "true" : prm.get(std::vector<std::string>{"Deposit"}, "Profile times"),
+                  "Deposit/" + deposit_entry,
+                  prm.get(std::vector<std::string>{"Deposit"}, deposit_entry),
                   "the deposit needs 'Two-phase flow/Transport solid fraction = true'");
     create_step_size_limits();
     postprocessors = create_postprocessors(two_phase_flow,

@@ -13,8 +13,8 @@
 //   exactly 0.6 * 0.06 * 0.04 = 1.44e-3 m^2 (per unit width), at any
 //   refinement.
 // - Column 0.06 m x 0.042 m: the top edge falls inside the fifth row of
-//   cells, whose centres (y = 0.045) lie outside; phi is one value per cell,
-//   taken at its centre, so the field holds 0.6 * 0.06 * 0.04 = 1.44e-3 m^2.
+//   cells, which holds the column's share of it (0.2 of each cell), so the
+//   field holds the column, 0.6 * 0.06 * 0.042 = 1.512e-3 m^2.
 
 #include <dilatant/discretization/transport_system.h>
 #include <dilatant/mesh/tank_geometry.h>
@@ -85,8 +85,8 @@ namespace
 
     TransportSystem<2> transport(triangulation);
     transport.setup_dofs();
-    transport.interpolate_solid_fraction(
-      InitialState<2>::SolidFraction(state, geometry));
+    transport.set_solid_fraction(
+      [&](const BoundingBox<2> &cell) { return state.cell_solid_fraction(geometry, cell); });
     std::cout << "  solid volume: " << std::setprecision(10) << transport.solid_volume()
               << std::setprecision(6) << '\n';
   }

@@ -24,22 +24,14 @@ using namespace dilatant;
 namespace
 {
   /** phi by row: 0.56, 0.56, @p surface, 0 (rows of height 1 from y = 0). */
-  class Column : public Function<2>
+  std::function<double(const BoundingBox<2> &)>
+  column(const double surface)
   {
-  public:
-    explicit Column(const double surface)
-      : surface(surface)
-    {}
-    double
-    value(const Point<2> &p, const unsigned int) const override
-    {
+    return [surface](const BoundingBox<2> &cell) {
       const double rows[4] = {0.56, 0.56, surface, 0};
-      return rows[static_cast<int>(p[1])];
-    }
-
-  private:
-    double surface;
-  };
+      return rows[static_cast<int>(cell.center()[1])];
+    };
+  }
 
   void
   step(TransportSystem<2>                  &transport,
@@ -48,7 +40,7 @@ namespace
        const double                         surface,
        const char                          *what)
   {
-    transport.interpolate_solid_fraction(Column(surface));
+    transport.set_solid_fraction(column(surface));
     const double before = transport.solid_volume();
     transport.advance(flow_dofs, flow, 1., 0.625);
     std::cout << what << ": phi by row";

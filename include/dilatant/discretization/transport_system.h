@@ -4,7 +4,6 @@
 #include <dilatant/discretization/solid_face_fluxes.h>
 
 #include <deal.II/base/bounding_box.h>
-#include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -47,10 +46,6 @@ namespace dilatant
 
     void
     setup_dofs();
-
-    /** Set phi to @p solid_fraction at the cell centres. */
-    void
-    interpolate_solid_fraction(const dealii::Function<dim> &solid_fraction);
 
     /** Set phi of every cell to @p cell_mean of its bounding box. */
     void

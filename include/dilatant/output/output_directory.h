@@ -3,6 +3,8 @@
 
 #include <mpi.h>
 
+#include <functional>
+#include <ostream>
 #include <string>
 
 namespace dilatant
@@ -21,6 +23,14 @@ namespace dilatant
    */
   void
   create_output_directory(const std::string &directory, const MPI_Comm comm);
+
+  /**
+   * Write @p filename whole: @p write fills a temporary file, which then
+   * replaces it by a rename, so that the file on disk is always complete.
+   * Throws std::runtime_error if either fails.
+   */
+  void
+  write_whole_file(const std::string &filename, const std::function<void(std::ostream &)> &write);
 } // namespace dilatant
 
 #endif

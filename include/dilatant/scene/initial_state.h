@@ -8,7 +8,6 @@
 #include <string>
 
 #include <deal.II/base/bounding_box.h>
-#include <deal.II/base/function.h>
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 
@@ -59,36 +58,17 @@ namespace dilatant
     void
     check_range(const TankGeometry<dim> &geometry, const physics::GranularRheology &law) const;
 
-    /** Solid volume fraction: phi_0 times the column indicator. */
-    double
-    solid_fraction(const TankGeometry<dim>  &geometry,
-                   const dealii::Point<dim> &point) const;
-
     /**
-     * The mean solid fraction over a cell of the column scene (no 'Solid
-     * fraction function'), given by its bounding box @p cell: in a cell
-     * inside or outside the column phi_0 at its centre; in a cell the column's
-     * top or face cuts, the column's share of the cell times phi_0 at the
-     * centre of that share, so that the column holds its solid volume on
-     * any mesh.
+     * The initial solid fraction of a cell, given by its bounding box
+     * @p cell: a 'Solid fraction function' at its centre; in the column
+     * scene, in a cell inside or outside the column phi_0 at its centre, in
+     * a cell the column's top or face cuts the column's share of the cell
+     * times phi_0 at the centre of that share, so that the column holds its
+     * solid volume on any mesh.
      */
     double
     cell_solid_fraction(const TankGeometry<dim>        &geometry,
                         const dealii::BoundingBox<dim> &cell) const;
-
-    /** The same as a deal.II Function, for interpolation. */
-    class SolidFraction : public dealii::Function<dim>
-    {
-    public:
-      SolidFraction(const InitialState &state, const TankGeometry<dim> &geometry);
-      double
-      value(const dealii::Point<dim> &point,
-            const unsigned int        component = 0) const override;
-
-    private:
-      const InitialState      &state;
-      const TankGeometry<dim> &geometry;
-    };
 
     /** phi_0, the solid fraction of a uniform column. */
     double column_solid_fraction = 0;
@@ -102,6 +82,11 @@ namespace dilatant
     std::shared_ptr<dealii::FunctionParser<dim>> solid_fraction_function;
 
   private:
+    /** phi_0 (uniform or lithostatic) times the column indicator. */
+    double
+    solid_fraction(const TankGeometry<dim>  &geometry,
+                   const dealii::Point<dim> &point) const;
+
     physics::LithostaticColumn column;
     double                     column_top = 0;
   };

@@ -104,10 +104,10 @@ namespace dilatant
     /** Without the gate other DoFs are constrained: new pattern, new factors. */
     void
     release_gate();
-    /** Add the step's row to the statistics, print it, write field output. */
     /** The progress line: simulated time, percent, wall time, time left. */
     void
     report_progress(const double time) const;
+    /** Add the step's row to the statistics, print it, write field output. */
     void
     record_step(const unsigned int    step,
                 const double          time,
@@ -176,9 +176,9 @@ namespace dilatant
     /** Wall time by phase, and since the run began ('Report wall time'). */
     dealii::TimerOutput timer;
     dealii::Timer       wall_clock;
+    bool                report_wall_time = true;
     /** Wall time (s) at which the text table was last written (rank 0). */
     double statistics_table_written = -1;
-    bool                report_wall_time = true;
 
     std::string output_directory;
     std::string expanded_parameters_prm;
