@@ -8,19 +8,19 @@ With E = 0.2 Pa the settled layer spans 0.05 in phi from its surface to its
 bed, so that the lower part of a loose layer is already near phi_inf; with
 E = 100 Pa the layer of the same mean phi_o is nearly uniform. For each E
 and phi_0 the script finds phi_pl,0 with phi_o = phi_0 (as
-scripts/compare_inclined_plane_avalanche_measurements.py does), runs the
+benchmarks/inclined_plane_avalanche/compare_with_measurements.py does), runs the
 scene to 150 s (the end of the measured loose series) with the steps of the
 long avalanche runs, prints a table against the measured values and writes
 a PNG.
 
-  scripts/inclined_plane_avalanche_contact_modulus.py [surface flags]
+  benchmarks/inclined_plane_avalanche/contact_modulus.py [surface flags]
       MEASUREMENTS [build/dilatant] [png] [work directory]
 
 MEASUREMENTS: the directory of the measured series (see
 python/dilatant_tools/measurements.py). The surface flags of
-scripts/plot_inclined_plane_avalanche.py (--help lists them) choose the
+benchmarks/inclined_plane_avalanche/plot.py (--help lists them) choose the
 reading of the surface; without one the scene's. Runs are kept in the
-work directory and reused (scene_variant.run_cached).
+work directory and reused (dilatant_tools.variants.run_cached).
 """
 import concurrent.futures
 import os
@@ -33,13 +33,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import dilatant_path  # noqa: F401
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from dilatant_tools.measurements import read_measurements
-from scene_variant import AVALANCHE_STEPPING, plastic_fraction_for, run_cached, surface_variant
-from statistics_file import read_statistics
+from dilatant_tools.avalanche import AVALANCHE_STEPPING, surface_variant
+from dilatant_tools.statistics import read_statistics
+from dilatant_tools.variants import plastic_fraction_for, run_cached
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 surface_entries, suffix, surface_label, args = surface_variant(sys.argv[1:], __doc__)
 if len(args) < 1:
     sys.exit(__doc__)

@@ -11,8 +11,8 @@ to the PNG, same name with _series.tsv): every 0.05 s up to 2 s, then
 every second (values at those times interpolated linearly between the
 steps, which are 0.05 s apart except after a step cut).
 Runs are kept in the work directory and reused when they reached the end
-time with the same entries (scene_variant.run_cached).
-  scripts/plot_inclined_plane_avalanche.py [surface flags] [build/dilatant]
+time with the same entries (dilatant_tools.variants.run_cached).
+  benchmarks/inclined_plane_avalanche/plot.py [surface flags] [build/dilatant]
       [end time (s)] [png] [work directory]
 """
 import concurrent.futures
@@ -25,12 +25,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from avalanche_steady_state import PHI_INF, VISCOUS_NUMBER, steady_layer
-from scene_variant import AVALANCHE_STEPPING, describe_surface, run_cached, surface_variant
-from statistics_file import read_statistics, series_times, write_series
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dilatant_tools.avalanche import AVALANCHE_STEPPING, SteadyFlow, describe_surface, series_times, surface_variant, write_series
+from dilatant_tools.statistics import read_statistics
+from dilatant_tools.variants import run_cached
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 surface_entries, suffix, surface_label, args = surface_variant(sys.argv[1:], __doc__)
 exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
 end_time = float(args[1]) if len(args) > 1 else 800
@@ -40,8 +40,6 @@ work = args[3] if len(args) > 3 else os.path.join(
     root, "build", "inclined_plane_avalanche%s_runs" % suffix)
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")
 plastic_fractions = (0.519, 0.537, 0.556, 0.566, 0.575)
-
-tank_length = 0.00035  # the scene's width (m)
 
 
 def run(phi_pl):
@@ -60,7 +58,8 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
 fig, (ax_u, ax_p, ax_y) = plt.subplots(1, 3, figsize=(15, 4.5))
 times_out = series_times(end_time)
 series_header, series_columns = ["time (s)"], [times_out]
-print("I_v = %.4g, phi_inf = %.4f in steady flow" % (VISCOUS_NUMBER, PHI_INF))
+flow = SteadyFlow(os.path.join(work, "%g" % plastic_fractions[0], "parameters.prm"))
+print("I_v = %.4g, phi_inf = %.4f in steady flow" % (flow.viscous_number, flow.phi_inf))
 print("| phi_pl,0 | phi_o | u_s(4.7 mm) at 1 s (m/s) | smallest basal p (Pa) | "
       "u_s(4.7 mm) at t_end (m/s) | basal p at t_end (Pa) | mean phi at t_end | "
       "steady u_surface (m/s) | steps | step cuts | top rows at t_end (phi) |")
@@ -78,8 +77,8 @@ for phi_pl in plastic_fractions:
     rows = np.loadtxt(os.path.join(out, "solid_fraction_rows.txt"))
     y, phi_rows, u_rows = rows[:, 0], rows[:, 1], rows[:, 5]
     layer = phi_rows > 0.3
-    solid_volume = np.sum(phi_rows * np.gradient(y)) * tank_length
-    h, u_steady = steady_layer(solid_volume, tank_length)
+    solid_volume = np.sum(phi_rows * np.gradient(y)) * flow.width
+    h, u_steady = flow.steady_layer(solid_volume)
     label = r"$\phi_o$ = %s" % phi_o
     line, = ax_u.plot(t, 1e3 * u, label=label)
     ax_p.plot(t, p, color=line.get_color(), label=label)
@@ -116,6 +115,6 @@ fig.savefig(png, dpi=120)
 print("wrote " + png)
 write_series(os.path.splitext(png)[0] + "_series.tsv",
              "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm): solid velocity along the slope at y = 4.7 mm "
-             "and basal excess pore pressure at (0.175 mm, 0), written by scripts/plot_inclined_plane_avalanche.py"
+             "and basal excess pore pressure at (0.175 mm, 0), written by benchmarks/inclined_plane_avalanche/plot.py"
              + "; surface: " + describe_surface(surface_entries, surface_label),
              series_header, series_columns)

@@ -15,15 +15,15 @@ For each phi_0 it finds the initial plastic fraction phi_pl,0 whose
 lithostatic layer has the mean solid fraction phi_o = phi_0 (secant
 iteration on runs of one short step; phi_o is read from the log), runs the
 scene to the end time (default: the end of the longest measured series),
-two runs at a time, with the settings of scripts/plot_inclined_plane_avalanche.py,
+two runs at a time, with the settings of benchmarks/inclined_plane_avalanche/plot.py,
 and plots model lines over the measured points; prints a table of both at
 chosen times, and writes the computed series as a table (tab-separated,
 next to the PNG, same name with _series.tsv). Runs are kept in the work directory and reused.
 
-  scripts/compare_inclined_plane_avalanche_measurements.py [surface flags]
+  benchmarks/inclined_plane_avalanche/compare_with_measurements.py [surface flags]
       MEASUREMENTS [build/dilatant] [png] [work directory] [end time (s)]
 
-The surface flags are those of scripts/plot_inclined_plane_avalanche.py
+The surface flags are those of benchmarks/inclined_plane_avalanche/plot.py
 (--help lists them); without one the runs read the surface as the scene
 does. The figure, the series and the runs carry the flags' suffix in their
 names.
@@ -39,13 +39,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import dilatant_path  # noqa: F401
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from dilatant_tools.measurements import read_measurements
-from scene_variant import AVALANCHE_STEPPING, plastic_fraction_for, describe_surface, run_cached, surface_variant
-from statistics_file import read_statistics, series_times, write_series
+from dilatant_tools.avalanche import AVALANCHE_STEPPING, describe_surface, series_times, surface_variant, write_series
+from dilatant_tools.statistics import read_statistics
+from dilatant_tools.variants import plastic_fraction_for, run_cached
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 surface_entries, suffix, surface_label, args = surface_variant(sys.argv[1:], __doc__)
 if len(args) < 1:
     sys.exit(__doc__)
@@ -87,7 +87,7 @@ print("| phi_0 | phi_pl,0 | phi_o | " + " | ".join(
 print("|---|---|---|" + "---|" * (len(times) + 1))
 rows_p = []
 # The computed series at the packings of the measurements, as in
-# scripts/plot_inclined_plane_avalanche.py: every 0.05 s up to 2 s, then
+# benchmarks/inclined_plane_avalanche/plot.py: every 0.05 s up to 2 s, then
 # every second (linear interpolation between the steps).
 times_out = series_times(end_time)
 series_header, series_columns = ["time (s)"], [times_out]
@@ -155,6 +155,6 @@ fig.savefig(png, dpi=120)
 print("wrote " + png)
 write_series(os.path.splitext(png)[0] + "_series.tsv",
              "Submerged avalanche (prm/verification/inclined_plane_avalanche.prm) at the initial packings of Pailha et al. (2008): solid velocity along the slope at y "
-             "= 4.7 mm and basal excess pore pressure at (0.175 mm, 0), computed, written by scripts/compare_inclined_plane_avalanche_measurements.py"
+             "= 4.7 mm and basal excess pore pressure at (0.175 mm, 0), computed, written by benchmarks/inclined_plane_avalanche/compare_with_measurements.py"
              + "; surface: " + describe_surface(surface_entries, surface_label),
              series_header, series_columns)

@@ -5,10 +5,10 @@
 at steps of up to 0.01 s, and on 40 rows at steps of up to 0.05 and 0.0025
 s, and prints the surface velocity (probe at y = 4.7 mm) and the basal
 excess pore pressure at the end.
-  scripts/inclined_plane_avalanche_convergence.py [surface flags]
+  benchmarks/inclined_plane_avalanche/convergence.py [surface flags]
       [--mesh-only] [build/dilatant] [end time (s)] [largest step of the mesh series (s)]
 
-The surface flags are those of scripts/plot_inclined_plane_avalanche.py
+The surface flags are those of benchmarks/inclined_plane_avalanche/plot.py
 (--help lists them); without one the runs read the surface as the scene
 does. With --mesh-only the two runs at other steps are left out.
 """
@@ -17,11 +17,12 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import surface_variant, write_variant
-from statistics_file import read_statistics
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dilatant_tools.avalanche import surface_variant
+from dilatant_tools.statistics import read_statistics
+from dilatant_tools.variants import write_variant
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 surface, _, _, args = surface_variant(sys.argv[1:], __doc__)
 mesh_only = "--mesh-only" in args
 args = [a for a in args if a != "--mesh-only"]

@@ -5,8 +5,8 @@ regularisation lambda_r of the frictional viscosity: runs the scene to
 0.2 s at its 10 ms steps for several lambda_r and prints the surface
 velocity, the basal pore pressure, the number of steps, step cuts and
 Newton iterations.
-  scripts/inclined_plane_avalanche_regularisation.py [surface flags] [build/dilatant]
-The surface flags are those of scripts/plot_inclined_plane_avalanche.py
+  benchmarks/inclined_plane_avalanche/regularisation.py [surface flags] [build/dilatant]
+The surface flags are those of benchmarks/inclined_plane_avalanche/plot.py
 (--help lists them); without one the runs read the surface as the scene
 does.
 """
@@ -15,11 +15,12 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_variant import surface_variant, write_variant
-from statistics_file import read_statistics
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dilatant_tools.avalanche import surface_variant
+from dilatant_tools.statistics import read_statistics
+from dilatant_tools.variants import write_variant
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 surface, _, _, args = surface_variant(sys.argv[1:], __doc__)
 exe = args[0] if args else os.path.join(root, "build", "dilatant")
 scene = os.path.join(root, "prm", "verification", "inclined_plane_avalanche.prm")

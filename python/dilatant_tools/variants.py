@@ -1,40 +1,13 @@
-"""Write a parameter file that includes a scene and overrides some entries;
-run it, or reuse a run that already reached its end time."""
+"""Variants of a scene: a parameter file that includes the scene and
+overrides some entries; run it, or reuse a run that already reached its end
+time with the same entries."""
 import os
 import re
 import subprocess
 import sys
 
-from statistics_file import read_statistics
-from dilatant_tools.parameters import read_entries  # noqa: F401 (used by the scripts)
-
-# Readings of the surface of a packing (doc/model.md, "Surface cells",
-# "Transport of phi"). The avalanche scene reads its surface cells as
-# packed, moves phi with the sharp surface and caps the surface cell's p_ss
-# by the cell weight; a variant that passes no surface entries runs that,
-# SCENE_SURFACE names it for a script that compares it with another.
-# PACKED_SURFACE: the same with the cap by the cell below (the scripts add
-# the other caps to it); CELL_MEANS: the code's defaults, each cell read by
-# its mean phi, upwind transport.
-PACKED_SURFACE = {
-    "Packing surface/Cell closures": "packed part",
-    "Packing surface/Transport": "sharp surface",
-    "Packing surface/Cell pressure cap": "cell below"}
-SCENE_SURFACE = {
-    **PACKED_SURFACE, "Packing surface/Cell pressure cap": "cell weight"}
-CELL_MEANS = {
-    "Packing surface/Cell closures": "cell mean",
-    "Packing surface/Transport": "upwind",
-    "Packing surface/Cell pressure cap": "cell below"}
-
-
-# The stepping of the long avalanche runs: steps of up to 0.05 s; a failed
-# Newton solve (25 iterations) is cut, up to 8 halvings, and the step grows
-# back by 1.2 per step.
-AVALANCHE_STEPPING = {
-    "Two-phase flow/Maximum nonlinear iterations": 25,
-    "Time stepping/Time step": 0.05,
-    "Time stepping/Maximum step cuts": 8}
+from dilatant_tools.parameters import read_entries
+from dilatant_tools.statistics import read_statistics
 
 
 def write_variant(path, scene, output_directory, entries):
@@ -127,51 +100,3 @@ def plastic_fraction_for(exe, scene, work, phi_0, entries=None):
     if abs(fb) >= 1e-5:
         sys.exit("no phi_pl,0 found for phi_0 = %g" % phi_0)
     return round(b, 5)
-
-
-SURFACE_FLAGS_HELP = """Surface of the packing: without a flag the scene's own (surface cells
-read as packed, sharp surface, p_ss capped by the cell weight);
---cell-means: the code's defaults (cell means, upwind transport), names
-carry '_cell_means'; --packed-surface: packed and sharp, capped by the cell
-below, names carry '_packed_surface'; with --linear-cap or
---cell-weight-cap as well, capped by the linear profile or the cell weight
-(the latter is the scene's reading), names carry '_linear_cap' or
-'_cell_weight_cap' after that."""
-
-
-def surface_variant(argv, usage):
-    """Read the surface flags of SURFACE_FLAGS_HELP from argv: returns the
-    entries, the suffix of the names, a label for figures and series, and
-    the other arguments. With --help: print usage and the flags, exit."""
-    if "--help" in argv:
-        print(usage.rstrip() + "\n" + SURFACE_FLAGS_HELP)
-        sys.exit(0)
-    caps = {"--linear-cap": "linear profile", "--cell-weight-cap": "cell weight"}
-    flags = {"--cell-means", "--packed-surface", *caps}
-    given = [a for a in argv if a in flags]
-    rest = [a for a in argv if a not in flags]
-    cap = [a for a in given if a in caps]
-    packed = "--packed-surface" in given
-    if "--cell-means" in given:
-        if len(given) > 1:
-            sys.exit("--cell-means stands alone")
-        return dict(CELL_MEANS), "_cell_means", "cell means, upwind transport", rest
-    if len(cap) > 1 or (cap and not packed):
-        sys.exit("one of %s, with --packed-surface" % ", ".join(caps))
-    if not packed:
-        return {}, "", "surface cells packed, sharp surface, cell-weight cap", rest
-    entries = dict(PACKED_SURFACE)
-    if cap:
-        entries["Packing surface/Cell pressure cap"] = caps[cap[0]]
-    return (entries, "_packed_surface" + (cap[0][1:].replace("-", "_") if cap else ""),
-            "surface cells packed, sharp surface, cap: %s"
-            % entries["Packing surface/Cell pressure cap"], rest)
-
-
-def describe_surface(entries, label):
-    """The label of a surface variant with its entries, for the header of
-    a series file."""
-    if not entries:
-        return label + " (the scene's)"
-    return label + " (%s)" % ", ".join(
-        "%s = %s" % (name.split("/")[-1], value) for name, value in entries.items())

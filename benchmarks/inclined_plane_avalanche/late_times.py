@@ -7,7 +7,7 @@ near-critical one (0.537) on 80 rows to 1000 s. Prints, at chosen times,
 u_s(4.7 mm) against the analytic surface velocity of the layer, the basal
 excess pore pressure and the largest contact pressure in the layer.
 
-  scripts/inclined_plane_avalanche_cell_weight_late.py [build/dilatant] [work directory]
+  benchmarks/inclined_plane_avalanche/late_times.py [build/dilatant] [work directory]
 
 The runs take 1 to 2 hours each (two at a time); they are kept in the work
 directory (default build/inclined_plane_avalanche_cell_weight_late_runs)
@@ -19,12 +19,12 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from avalanche_steady_state import steady_layer
-from scene_variant import AVALANCHE_STEPPING, SCENE_SURFACE, run_cached
-from statistics_file import read_statistics
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dilatant_tools.avalanche import AVALANCHE_STEPPING, SCENE_SURFACE, SteadyFlow
+from dilatant_tools.statistics import read_statistics
+from dilatant_tools.variants import run_cached
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 args = sys.argv[1:]
 exe = args[0] if len(args) > 0 else os.path.join(root, "build", "dilatant")
 work = args[1] if len(args) > 1 else os.path.join(
@@ -72,7 +72,8 @@ for name in cases:
     u = s["Solid velocity x at (0.000175, 0.0047) (m/s)"]
     p = s["Pore pressure at (0.000175, 0) (Pa)"]
     p_c = s["Max contact pressure (Pa)"]
-    _, steady = steady_layer(s["Solid volume per unit width (m^2)"][0], 0.00035)
+    flow = SteadyFlow(os.path.join(directory(name), "parameters.prm"))
+    _, steady = flow.steady_layer(s["Solid volume per unit width (m^2)"][0])
     cells = []
     for at in times:
         if at > t[-1] * (1 + 1e-12):

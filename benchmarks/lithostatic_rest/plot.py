@@ -3,7 +3,7 @@
 long run: runs the scene to 'End time' (default 600 s) and plots phi per row
 of cells against the lithostatic profile it started from, and the largest
 solid speed and change of phi over time.
-  scripts/plot_lithostatic_rest.py [build/dilatant] [end time] [png]
+  benchmarks/lithostatic_rest/plot.py [build/dilatant] [end time] [png]
 """
 import os
 import subprocess
@@ -16,10 +16,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from statistics_file import read_statistics
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dilatant_tools.statistics import read_statistics
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
 end_time = float(sys.argv[2]) if len(sys.argv) > 2 else 600.0
 png = sys.argv[3] if len(sys.argv) > 3 else os.path.join(

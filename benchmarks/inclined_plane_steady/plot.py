@@ -3,7 +3,7 @@
 inclined_plane_steady.prm): runs the scene on 20, 40, 80 (the scene's own)
 and 160 rows of cells, plots the solid velocity per row against the
 analytic mu(I_v) profile and prints the surface velocity per mesh.
-  scripts/plot_inclined_plane_steady.py [build/dilatant] [png]
+  benchmarks/inclined_plane_steady/plot.py [build/dilatant] [png]
 """
 import os
 import subprocess
@@ -16,21 +16,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from avalanche_steady_state import VISCOUS_NUMBER, surface_velocity
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dilatant_tools.avalanche import SteadyFlow
+from dilatant_tools.parameters import read_entries
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
 png = sys.argv[2] if len(sys.argv) > 2 else os.path.join(
     root, "doc", "verification", "inclined_plane_steady.png")
 scene = os.path.join(root, "prm", "verification", "inclined_plane_steady.prm")
 
-# The scene's layer: phi = 0.585 over 4.9 mm.
-phi, h = 0.585, 4.9e-3
-u_surface = surface_velocity(phi, h)
-print("I_v = %.6g, analytic u_surface = %.6g m/s" % (VISCOUS_NUMBER, u_surface))
-
-tank_height = 0.007
+scene_entries = read_entries(scene)
+tank_height = float(scene_entries["Geometry/Tank height"])
 runs = []
 with tempfile.TemporaryDirectory() as work:
     for rows in (20, 40, 80, 160):
@@ -48,6 +45,13 @@ with tempfile.TemporaryDirectory() as work:
         data = np.loadtxt(os.path.join(out, "solid_fraction_rows.txt"))
         error = [l for l in log.splitlines() if "reference:" in l][-1].split("u_s ")[1].split(",")[0]
         runs.append((rows, data, float(error)))
+    # The layer: phi = phi_pl,0 (a stiff linear contact law) over the column's height.
+    flow = SteadyFlow(os.path.join(work, "20", "parameters.prm"))
+    entries = read_entries(os.path.join(work, "20", "parameters.prm"))
+    phi = float(entries["Initial state/Initial plastic solid fraction"])
+    h = float(entries["Geometry/Column height"])
+u_surface = flow.surface_velocity(phi, h)
+print("I_v = %.6g, analytic u_surface = %.6g m/s" % (flow.viscous_number, u_surface))
 
 print("| rows | cell (um) | u_surface (m/s) | relative to analytic | scaled RMS error of u_s |")
 print("|---|---|---|---|---|")
@@ -64,7 +68,7 @@ for (rows, data, error), marker in zip(runs, "s^ox"):
 ax.axhline(1e3 * h, color="gray", lw=0.5)
 ax.set_xlabel(r"solid velocity $u_s$ (mm/s)")
 ax.set_ylabel("height above the bed (mm)")
-ax.set_title(r"Steady flow down 25$^\circ$, $I_v$ = %.3g" % VISCOUS_NUMBER, fontsize=10)
+ax.set_title(r"Steady flow down 25$^\circ$, $I_v$ = %.3g" % flow.viscous_number, fontsize=10)
 ax.legend(fontsize=8)
 fig.tight_layout()
 fig.savefig(png, dpi=120)

@@ -2,7 +2,7 @@
 """The lithostatic initial columns of the dense and loose Rondon scenes:
 runs the executable for t = 0 only (Column profile = lithostatic) and plots
 phi and p_c against height from the lithostatic_column.txt it writes.
-  scripts/plot_lithostatic_columns.py [build/dilatant] [doc/verification/lithostatic_columns.png]
+  benchmarks/lithostatic_column/plot.py [build/dilatant] [doc/verification/lithostatic_columns.png]
 """
 import os
 import subprocess
@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
 png = sys.argv[2] if len(sys.argv) > 2 else os.path.join(
     root, "doc", "verification", "lithostatic_columns.png")

@@ -4,7 +4,7 @@
 meshes (cells 2.5, 1.25, 0.625 mm; the scene's own mesh is the middle one),
 plots the pore pressure at the three probes against the series, and prints
 the scaled errors of the reference-solution check per mesh.
-  scripts/plot_terzaghi_consolidation.py [build/dilatant] [png]
+  benchmarks/terzaghi_consolidation/plot.py [build/dilatant] [png]
 """
 import os
 import subprocess
@@ -18,12 +18,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, here)
-from statistics_file import read_statistics
-import dilatant_path  # noqa: F401
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dilatant_tools.statistics import read_statistics
 import dilatant_tools.terzaghi as series
 
-root = os.path.dirname(here)
+root = os.path.dirname(os.path.dirname(here))
 exe = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "dilatant")
 png = sys.argv[2] if len(sys.argv) > 2 else os.path.join(
     root, "doc", "verification", "terzaghi_consolidation.png")

@@ -10,7 +10,7 @@ SedFoam's curve is read off that figure (the line with '+' markers, dark
 blue): the axes are calibrated on the figure's grid lines, and the reading
 is checked on the measured curve of phi_0 = 0.592 drawn in the same colour
 when the measured series are given (the directory of
-scripts/compare_inclined_plane_avalanche_measurements.py). The tutorial's
+benchmarks/inclined_plane_avalanche/compare_with_measurements.py). The tutorial's
 run settles a suspension for 200 s under vertical gravity with the
 dilatancy off, then tilts to 25 degrees; its plastic fraction is 0.575,
 its solid volume 0.552 x 5.522 mm per unit area (the tanh profile of its
@@ -25,7 +25,7 @@ normal to the bed as in the verification page, with the scene's surface
 cells (cell means) and with the packed surface and the cell-weight cap.
 Prints a table at chosen times and writes a PNG.
 
-  scripts/compare_inclined_plane_avalanche_sedfoam.py FIGURE [MEASUREMENTS]
+  benchmarks/inclined_plane_avalanche/compare_with_sedfoam.py FIGURE [MEASUREMENTS]
       [build/dilatant] [png] [work directory]
 
 (MEASUREMENTS may be '-' to skip the check of the reading.) Runs are kept
@@ -42,13 +42,13 @@ import matplotlib.image as mpimg
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import dilatant_path  # noqa: F401
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from dilatant_tools.measurements import read_series
-from scene_variant import AVALANCHE_STEPPING, CELL_MEANS, SCENE_SURFACE, run_cached
-from statistics_file import read_statistics
+from dilatant_tools.avalanche import AVALANCHE_STEPPING, CELL_MEANS, SCENE_SURFACE
+from dilatant_tools.statistics import read_statistics
+from dilatant_tools.variants import run_cached
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 args = sys.argv[1:]
 if len(args) < 1:
     sys.exit(__doc__)
