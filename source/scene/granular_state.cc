@@ -138,6 +138,65 @@ namespace dilatant
 
 
   template <int dim>
+  double
+  GranularState<dim>::surface_capped_shear_pressure(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    const TrilinosWrappers::MPI::Vector                  &phi,
+    const double                                          phi_K,
+    const double                                          phi_e,
+    const double                                          relaxed) const
+  {
+    std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
+    // Heights along gravity of this cell, the one below and
+    // the one above; the surface share of the one above.
+    double height = 0, height_below = 0, height_above = 0, share_above = 0;
+    const auto faces = faces_below_and_above(cell, surface_down);
+    for (const unsigned int k : {0u, 1u})
+      if (faces[k] >= 0)
+        if (const auto n = cell_across(cell, faces[k]);
+            n.state() == IteratorState::valid && !n->has_children())
+          {
+            const auto j = cell_dof(n);
+            pressures[k] = shear_pressure(j);
+            fractions[k] = std::max(double(phi[j]), 0.);
+            const Point<dim> face = cell->face(faces[k])->center();
+            if (k == 0)
+              {
+                height       = 2 * std::abs((face - cell->center()) * surface_down);
+                height_below = 2 * std::abs((face - n->center()) * surface_down);
+              }
+            else
+              {
+                height_above = 2 * std::abs((face - n->center()) * surface_down);
+                if (upper_surface_share.size() != 0)
+                  share_above = upper_surface_share[j];
+              }
+          }
+    if (pressures[0] >= 0 && fractions[1] >= 0)
+      {
+        const double share = partial_cell_surface_share(fractions[1], phi_K);
+        double cap = pressures[0];
+        if (surface_cap == SurfaceCap::linear_profile)
+          cap = physics::linear_surface_shear_pressure_cap(
+            pressures[0], phi_K / phi_e, share, height, height_below);
+        else if (surface_cap == SurfaceCap::cell_weight)
+          cap = physics::cell_weight_surface_shear_pressure_cap(pressures[0],
+                                                                phi_K,
+                                                                phi_e,
+                                                                fractions[0],
+                                                                fractions[1],
+                                                                share_above,
+                                                                height,
+                                                                height_below,
+                                                                height_above);
+        return physics::surface_capped_shear_pressure(relaxed, cap, share);
+      }
+    return relaxed;
+  }
+
+
+
+  template <int dim>
   GranularSourceReport
   GranularState<dim>::apply_sources(const TransportSystem<dim>          &transport,
                                     const DoFHandler<dim>               &flow_dofs,
@@ -243,55 +302,7 @@ namespace dilatant
               // the cell's surface share s (0 inside a packing, 1 under
               // clear fluid).
               if (packed_surface_cells && phi_e > phi_K)
-                {
-                  std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
-                  // Heights along gravity of this cell, the one below and
-                  // the one above; the surface share of the one above.
-                  double height = 0, height_below = 0, height_above = 0, share_above = 0;
-                  const auto faces = faces_below_and_above(cell, surface_down);
-                  for (const unsigned int k : {0u, 1u})
-                    if (faces[k] >= 0)
-                      if (const auto n = cell_across(cell, faces[k]);
-                          n.state() == IteratorState::valid && !n->has_children())
-                        {
-                          const auto j = cell_dof(n);
-                          pressures[k] = shear_pressure(j);
-                          fractions[k] = std::max(double(phi[j]), 0.);
-                          const Point<dim> face = cell->face(faces[k])->center();
-                          if (k == 0)
-                            {
-                              height       = 2 * std::abs((face - cell->center()) * surface_down);
-                              height_below = 2 * std::abs((face - n->center()) * surface_down);
-                            }
-                          else
-                            {
-                              height_above = 2 * std::abs((face - n->center()) * surface_down);
-                              if (upper_surface_share.size() != 0)
-                                share_above = upper_surface_share[j];
-                            }
-                        }
-                  if (pressures[0] >= 0 && fractions[1] >= 0)
-                    {
-                      const double share =
-                        partial_cell_surface_share(fractions[1], phi_K);
-                      double cap = pressures[0];
-                      if (surface_cap == SurfaceCap::linear_profile)
-                        cap = physics::linear_surface_shear_pressure_cap(
-                          pressures[0], phi_K / phi_e, share, height, height_below);
-                      else if (surface_cap == SurfaceCap::cell_weight)
-                        cap = physics::cell_weight_surface_shear_pressure_cap(pressures[0],
-                                                                              phi_K,
-                                                                              phi_e,
-                                                                              fractions[0],
-                                                                              fractions[1],
-                                                                              share_above,
-                                                                              height,
-                                                                              height_below,
-                                                                              height_above);
-                      next_ss[i] =
-                        physics::surface_capped_shear_pressure(next_ss[i], cap, share);
-                    }
-                }
+                next_ss[i] = surface_capped_shear_pressure(cell, phi, phi_K, phi_e, next_ss[i]);
               report.max_shear_pressure =
                 std::max(report.max_shear_pressure, double(next_ss[i]));
             }

@@ -90,6 +90,56 @@ namespace dilatant
     }
 
   private:
+    /** What a face neighbour says of the cell's gradient along the face's
+     *  axis: the distance of the difference, and, with 'linear profile',
+     *  whether the cell holds the top of the neighbour's packing. */
+    struct FaceReading
+    {
+      unsigned int axis                 = 0;
+      double       length               = 0;
+      bool         holds_top_of_packing = false;
+      double       partial_weight       = 0;
+      double       packing_pressure     = 0;
+    };
+
+    /** dt phi dp_c/dphi of a packing (Pa s). */
+    double
+    bulk_viscosity(const CellPacking &k, double step_size) const;
+
+    /** p_c + W p_ss of a packing at the start of the step (Pa). */
+    double
+    start_pressure(const CellPacking &k) const;
+
+    /** Cell mean of div u_s of the previous pass (0 in the first). */
+    double
+    previous_mean_divergence(const typename dealii::DoFHandler<dim>::cell_iterator &phi_cell);
+
+    /** c.contact_pressure_start and, in passes after the first, the
+     *  faces' upwind ratios. */
+    void
+    set_start_pressure(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
+                       const CellPacking                                            &own,
+                       double                                                        p_c,
+                       FlowCoefficients<dim>                                        &c);
+
+    /** The faces' weights of the reconstructed gradient of a cell with
+     *  solid pressure @p p_c. */
+    void
+    set_gradient_weights(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
+                         const CellPacking                                            &own,
+                         double                                                        p_c,
+                         double                                                        step_size,
+                         FlowCoefficients<dim>                                        &c);
+
+    /** Read the neighbour across interior face @p f; sets the neighbour's
+     *  fields of @p face when its packing is in contact. */
+    FaceReading
+    read_face(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
+              unsigned int                                                  f,
+              double                                                        p_c,
+              double                                                        step_size,
+              typename FlowCoefficients<dim>::ContactFace                  &face);
+
     /** int_f u_s . n over each face f of the cell, u_s of @p flow_vector. */
     void
     face_fluxes(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,

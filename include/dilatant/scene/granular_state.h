@@ -142,6 +142,20 @@ namespace dilatant
     dealii::TrilinosWrappers::MPI::Vector upper_surface_share;
 
   private:
+    /**
+     * The p_ss @p relaxed of a surface cell (phi_e > phi_K) held to the
+     * cap of 'Packing surface/Cell pressure cap' in its surface share,
+     * from the cells below and above it along gravity (@p phi: the ghosted
+     * solid fraction); unchanged without both neighbours.
+     */
+    double
+    surface_capped_shear_pressure(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      const dealii::TrilinosWrappers::MPI::Vector                  &phi,
+      double                                                        phi_K,
+      double                                                        phi_e,
+      double                                                        relaxed) const;
+
     double uniform_plastic_fraction = 0;
     /** Unit gravity of the last update_surface_packing(), for the p_ss cap. */
     dealii::Tensor<1, dim> surface_down;
