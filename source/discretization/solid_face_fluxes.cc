@@ -33,18 +33,42 @@ namespace dilatant
                                         const DoFHandler<dim>               &flow_dofs,
                                         const TrilinosWrappers::MPI::Vector &flow)
     : values(cell_dofs.get_triangulation().n_active_cells() * faces_per_cell, 0.)
+    , sub_values(values.size() * subfaces_per_face, 0.)
+    , n_subfaces(values.size(), 0)
   {
-    FEFaceValues<dim>   face_values(flow_dofs.get_fe(),
-                                  QGauss<dim - 1>(3),
-                                  update_values | update_normal_vectors | update_JxW_values);
-    std::vector<double> fluxes;
+    const QGauss<dim - 1> face_quadrature(3);
+    const UpdateFlags     flags = update_values | update_normal_vectors | update_JxW_values;
+    FEFaceValues<dim>     face_values(flow_dofs.get_fe(), face_quadrature, flags);
+    FESubfaceValues<dim>  subface_values(flow_dofs.get_fe(), face_quadrature, flags);
+    const FEValuesExtractors::Vector solid(0);
+    std::vector<Tensor<1, dim>>      u_s(face_quadrature.size());
+    std::vector<double>              fluxes;
     for (const auto &cell : cell_dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          cell_solid_face_fluxes(face_values, dof_cell<dim>(cell, flow_dofs), flow, fluxes);
-          std::copy(fluxes.begin(),
-                    fluxes.end(),
-                    values.begin() + cell->active_cell_index() * faces_per_cell);
+          const auto flow_cell = dof_cell<dim>(cell, flow_dofs);
+          cell_solid_face_fluxes(face_values, flow_cell, flow, fluxes);
+          const std::size_t first = cell->active_cell_index() * faces_per_cell;
+          std::copy(fluxes.begin(), fluxes.end(), values.begin() + first);
+          for (const unsigned int f : cell->face_indices())
+            {
+              if (cell->has_periodic_neighbor(f))
+                AssertThrow(!cell->periodic_neighbor(f)->has_children(),
+                            ExcMessage("The transport across a periodic boundary "
+                                       "needs cells of one size on its two sides."));
+              if (cell->at_boundary(f) || !cell->neighbor(f)->has_children())
+                continue;
+              const unsigned int n = cell->face(f)->n_children();
+              n_subfaces[first + f] = n;
+              for (unsigned int sf = 0; sf < n; ++sf)
+                {
+                  subface_values.reinit(flow_cell, f, sf);
+                  subface_values[solid].get_function_values(flow, u_s);
+                  double &flux = sub_values[(first + f) * subfaces_per_face + sf];
+                  for (unsigned int q = 0; q < u_s.size(); ++q)
+                    flux += (u_s[q] * subface_values.normal_vector(q)) * subface_values.JxW(q);
+                }
+            }
         }
   }
 

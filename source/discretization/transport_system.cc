@@ -69,6 +69,32 @@ namespace dilatant
 
   namespace
   {
+    /**
+     * Calls @p visit(face_no, neighbour, flux) for each part of the
+     * cell's boundary that one neighbour shares: a face, or a subface
+     * where finer cells lie across it; the neighbour is across a periodic
+     * boundary too, invalid on the domain boundary.
+     */
+    template <int dim, typename Iterator, typename Visit>
+    void
+    for_each_face_part(const Iterator                  &cell,
+                       const SolidFaceFluxes<dim>      &solid_fluxes,
+                       const ArrayView<const double>   &fluxes,
+                       const Visit                     &visit)
+    {
+      for (const unsigned int f : cell->face_indices())
+        {
+          const ArrayView<const double> subfaces = solid_fluxes.of_subfaces(cell, f);
+          if (subfaces.size() == 0)
+            visit(f, cell_across(cell, f), fluxes[f]);
+          else
+            for (unsigned int sf = 0; sf < subfaces.size(); ++sf)
+              visit(f, cell->neighbor_child_on_subface(f, sf), subfaces[sf]);
+        }
+    }
+
+
+
     /** Calls @p f(cell, fluxes) for every locally owned cell of @p dofs. */
     template <int dim, typename F>
     void
@@ -96,8 +122,10 @@ namespace dilatant
     for_each_cell_fluxes(dof_handler, solid_fluxes,
                          [&](const auto &cell, const ArrayView<const double> &fluxes) {
                            double outflow = 0;
-                           for (const double flux : fluxes)
-                             outflow += std::max(flux, 0.);
+                           for_each_face_part(cell, solid_fluxes, fluxes,
+                                              [&](unsigned int, const auto &, const double flux) {
+                                                outflow += std::max(flux, 0.);
+                                              });
                            worst = std::max(worst, outflow / cell->measure());
                          });
     worst = Utilities::MPI::max(worst, dof_handler.get_communicator());
@@ -189,28 +217,24 @@ namespace dilatant
         const std::array<int, 2> vertical =
           sharp_surface ? faces_below_and_above(cell, unit_down) :
                           std::array<int, 2>{{-1, -1}};
-        for (const unsigned int face_no : cell->face_indices())
-          {
-            const double flux = fluxes[face_no];
+        for_each_face_part(
+          cell, solid_fluxes, fluxes,
+          [&](const unsigned int face_no, const auto &neighbor, const double flux) {
             if (flux >= 0)
               {
                 outflow += flux;
                 change += flux * own *
                           (int(face_no) == vertical[1] ? outflow_share[i] : 1.);
               }
-            else if (const auto neighbor = cell_across(cell, face_no);
-                     neighbor.state() == IteratorState::valid)
+            else if (neighbor.state() == IteratorState::valid)
               {
                 // Inflow from the neighbour (across a periodic boundary
                 // too); through the domain boundary clear fluid (phi = 0)
                 // enters.
-                AssertThrow(!neighbor->has_children(),
-                            ExcMessage("Transport on adaptive meshes is not "
-                                       "implemented yet."));
                 const auto j = cell_dof(neighbor);
                 change += flux * phi[j] * (int(face_no) == vertical[0] ? outflow_share[j] : 1.);
               }
-          }
+          });
         const double volume   = cell->measure();
         next[i]               = own - dt * change / volume;
         report.courant_number = std::max(report.courant_number, dt * outflow / volume);
@@ -254,11 +278,11 @@ namespace dilatant
       [&](const auto &cell, const ArrayView<const double> &fluxes) {
         const double own    = cell_value(q, cell);
         double       change = 0;
-        for (const unsigned int face_no : cell->face_indices())
-          if (fluxes[face_no] < 0)
-            if (const auto neighbor = cell_across(cell, face_no);
-                neighbor.state() == IteratorState::valid)
-              change += fluxes[face_no] * (cell_value(q, neighbor) - own);
+        for_each_face_part(cell, solid_fluxes, fluxes,
+                           [&](unsigned int, const auto &neighbor, const double flux) {
+                             if (flux < 0 && neighbor.state() == IteratorState::valid)
+                               change += flux * (cell_value(q, neighbor) - own);
+                           });
         next[cell_dof(cell)] = own - dt * change / cell->measure();
       });
     next.compress(VectorOperation::insert);

@@ -28,6 +28,11 @@ namespace dilatant
    * The solid face fluxes of every locally owned cell of a solution,
    * computed once and read by the transport of phi, phi_pl and p_ss of a
    * step. The flow and cell-field DoF handlers share the triangulation.
+   * Where a face meets finer cells (a hanging face), its flux is also
+   * split over its subfaces, one per finer neighbour, so that each
+   * neighbour exchanges its own flux: the finer cell's flux through that
+   * face is the same integral of the continuous u_s, so the transport
+   * stays conservative to round-off.
    */
   template <int dim>
   class SolidFaceFluxes
@@ -45,9 +50,24 @@ namespace dilatant
       return {values.data() + cell->active_cell_index() * faces_per_cell, faces_per_cell};
     }
 
+    /** The fluxes through the subfaces of face @p f of a locally owned
+     *  active cell, in the order of neighbor_child_on_subface(); empty
+     *  unless the face meets finer cells. */
+    template <typename Iterator>
+    dealii::ArrayView<const double>
+    of_subfaces(const Iterator &cell, const unsigned int f) const
+    {
+      const std::size_t face = cell->active_cell_index() * faces_per_cell + f;
+      return {sub_values.data() + face * subfaces_per_face, n_subfaces[face]};
+    }
+
   private:
     static constexpr unsigned int faces_per_cell = 2 * dim;
-    std::vector<double>           values;
+    static constexpr unsigned int subfaces_per_face =
+      dealii::GeometryInfo<dim>::max_children_per_face;
+    std::vector<double>        values;
+    std::vector<double>        sub_values;
+    std::vector<unsigned char> n_subfaces;
   };
 } // namespace dilatant
 
