@@ -292,6 +292,46 @@ namespace dilatant
 
 
   template <int dim>
+  void
+  TransportSystem<dim>::prepare_for_mesh_change(
+    const std::vector<const TrilinosWrappers::MPI::Vector *> &others)
+  {
+    std::vector<const TrilinosWrappers::MPI::Vector *> fields{&phi};
+    fields.insert(fields.end(), others.begin(), others.end());
+    transfer = std::make_unique<
+      parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector>>(dof_handler);
+    transfer->prepare_for_coarsening_and_refinement(fields);
+  }
+
+
+
+  template <int dim>
+  void
+  TransportSystem<dim>::finish_mesh_change(const std::vector<TrilinosWrappers::MPI::Vector *> &others)
+  {
+    Assert(transfer, ExcMessage("prepare_for_mesh_change() was not called"));
+    setup_dofs();
+    // SolutionTransfer writes vectors without ghosts.
+    std::vector<TrilinosWrappers::MPI::Vector>   owned(1 + others.size());
+    std::vector<TrilinosWrappers::MPI::Vector *> targets;
+    for (auto &v : owned)
+      {
+        v.reinit(dof_handler.locally_owned_dofs(), dof_handler.get_communicator());
+        targets.push_back(&v);
+      }
+    transfer->interpolate(targets);
+    transfer.reset();
+    phi = owned[0];
+    for (unsigned int k = 0; k < others.size(); ++k)
+      {
+        others[k]->reinit(phi);
+        *others[k] = owned[k + 1];
+      }
+  }
+
+
+
+  template <int dim>
   TrilinosWrappers::MPI::Vector
   TransportSystem<dim>::make_field(const double value) const
   {

@@ -5,12 +5,14 @@
 
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_dgq.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <functional>
+#include <memory>
 
 namespace dilatant
 {
@@ -105,6 +107,25 @@ namespace dilatant
            const double                           dt,
            dealii::TrilinosWrappers::MPI::Vector &q) const;
 
+    /**
+     * Before the triangulation is refined or coarsened: keep phi and the
+     * cell fields @p others (ghosted, the layout of phi) for the transfer.
+     */
+    void
+    prepare_for_mesh_change(const std::vector<const dealii::TrilinosWrappers::MPI::Vector *>
+                              &others = {});
+
+    /**
+     * After execute_coarsening_and_refinement(): the DoFs of the new mesh
+     * and phi and @p others (in the order given to prepare, resized and
+     * ghosted) on it. A refined cell's children take its value, a coarsened
+     * cell the volume-weighted mean of its children (FE_DGQ(0): the L2
+     * projection), so the integral of every field is unchanged and its
+     * bounds are kept.
+     */
+    void
+    finish_mesh_change(const std::vector<dealii::TrilinosWrappers::MPI::Vector *> &others = {});
+
     /** A ghosted cell field with the layout of phi, every value @p value. */
     dealii::TrilinosWrappers::MPI::Vector
     make_field(const double value) const;
@@ -141,6 +162,9 @@ namespace dilatant
     dealii::FE_DGQ<dim>                   fe;
     dealii::DoFHandler<dim>               dof_handler;
     dealii::TrilinosWrappers::MPI::Vector phi;
+    std::unique_ptr<
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>
+      transfer;
   };
 } // namespace dilatant
 
