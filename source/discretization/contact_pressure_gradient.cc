@@ -103,6 +103,7 @@ namespace dilatant
     c.contact_bulk_viscosity = bulk_viscosity(own, step_size);
     c.contact_faces.assign(phi_cell->n_faces(),
                            typename FlowCoefficients<dim>::ContactFace());
+    c.contact_neighbours.clear();
     set_start_pressure(phi_cell, own, p_c, c);
     // Cells without solid pressure (no contacts, no p_ss) get no g.
     if (p_c > 0)
@@ -139,10 +140,7 @@ namespace dilatant
     for (const unsigned int f : phi_cell->face_indices())
       if (fluxes[f] < 0)
         {
-          const auto   across = cell_across(phi_cell, f);
-          const double phi_upwind =
-            across.state() == IteratorState::valid ? inputs.packing(across).phi : 0.;
-          c.contact_faces[f].upwind_ratio = phi_upwind / own.phi;
+          c.contact_faces[f].upwind_ratio = phi_across(phi_cell, f) / own.phi;
         }
     face_fluxes(phi_cell, *inputs.previous_pass, previous_fluxes);
     double compaction = 0;
@@ -157,15 +155,12 @@ namespace dilatant
   typename ContactPressureGradient<dim>::FaceReading
   ContactPressureGradient<dim>::read_face(
     const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
-    const unsigned int                                    f,
+    const typename DoFHandler<dim>::cell_iterator        &neighbor,
     const double                                          p_c,
     const double                                          step_size,
-    typename FlowCoefficients<dim>::ContactFace          &face)
+    typename FlowCoefficients<dim>::ContactNeighbour     &face)
   {
-    const auto neighbor = phi_cell->neighbor(f);
-    AssertThrow(!neighbor->has_children(),
-                ExcMessage("The contact pressure needs a mesh "
-                           "without hanging nodes."));
+    const unsigned int   f     = face.face_no;
     const CellPacking    other         = inputs.packing(neighbor);
     const double         p_neighbor    = start_pressure(other);
     const Tensor<1, dim> centre_offset = neighbor->center() - phi_cell->center();
@@ -180,9 +175,16 @@ namespace dilatant
     const double h_neighbor = 2 * std::abs(centre_offset[axis]) - h_own;
     const double side       = centre_offset[axis] > 0 ? 1. : -1.;
     const bool   linear     = inputs.linear_surface_gradient;
+    reading.offset = centre_offset;
     if (p_neighbor <= 0)
-      // The surface of the packing at the shared face.
-      reading.length = face_offset[axis];
+      {
+        // The surface of the packing at the shared face (subface).
+        reading.length = face_offset[axis];
+        reading.offset = (face.subface_no == numbers::invalid_unsigned_int ?
+                            phi_cell->face(f)->center() :
+                            phi_cell->face(f)->child(face.subface_no)->center()) -
+                         phi_cell->center();
+      }
     else if (linear && p_neighbor < partial_cell_pressure_ratio(h_neighbor, h_own) * p_c)
       // The surface inside the neighbour.
       reading.length =
@@ -219,31 +221,56 @@ namespace dilatant
     const double                                          step_size,
     FlowCoefficients<dim>                                &c)
   {
-    const unsigned int          n_faces = phi_cell->n_faces();
-    std::vector<unsigned int>   axis_of_face(n_faces, 0);
-    std::vector<double>         length(n_faces, 0.);
-    std::array<unsigned int, 3> count = {{0, 0, 0}};
-    // 'linear profile': per axis, the face towards the packing of which
-    // this cell holds only the top, its weight, and that packing's p_s.
-    constexpr unsigned int      none = numbers::invalid_unsigned_int;
-    std::array<unsigned int, 3> partial_face     = {{none, none, none}};
-    std::array<double, 3>       partial_weight   = {{0, 0, 0}};
-    std::array<double, 3>       packing_pressure = {{0, 0, 0}};
+    // One part per face neighbour: the neighbour across an interior face,
+    // or each finer cell across a face that meets finer cells, with its
+    // share of the face.
+    std::vector<typename DoFHandler<dim>::cell_iterator> neighbours;
+    std::vector<double>                                  share_of_face;
     for (const unsigned int f : phi_cell->face_indices())
       if (!phi_cell->at_boundary(f))
         {
-          const FaceReading reading = read_face(phi_cell, f, p_c, step_size, c.contact_faces[f]);
-          const unsigned int axis   = reading.axis;
-          axis_of_face[f]           = axis;
-          ++count[axis];
-          length[f] = reading.length;
-          if (reading.holds_top_of_packing && reading.packing_pressure > packing_pressure[axis])
+          const auto         neighbor = phi_cell->neighbor(f);
+          const unsigned int n = neighbor->has_children() ? phi_cell->face(f)->n_children() : 1;
+          for (unsigned int sf = 0; sf < n; ++sf)
             {
-              partial_face[axis]     = f;
-              partial_weight[axis]   = reading.partial_weight;
-              packing_pressure[axis] = reading.packing_pressure;
+              typename FlowCoefficients<dim>::ContactNeighbour part;
+              part.face_no = f;
+              if (neighbor->has_children())
+                part.subface_no = sf;
+              c.contact_neighbours.push_back(part);
+              neighbours.push_back(neighbor->has_children() ?
+                                     phi_cell->neighbor_child_on_subface(f, sf) :
+                                     neighbor);
+              share_of_face.push_back(1. / n);
             }
         }
+    const unsigned int          n_parts = neighbours.size();
+    std::vector<unsigned int>   axis_of_part(n_parts, 0);
+    std::vector<Tensor<1, dim>> offset(n_parts);
+    std::vector<double>         length(n_parts, 0.);
+    std::array<double, 3>       count = {{0, 0, 0}};
+    // 'linear profile': per axis, the neighbour of whose packing this cell
+    // holds only the top, its weight, and that packing's p_s.
+    constexpr unsigned int      none = numbers::invalid_unsigned_int;
+    std::array<unsigned int, 3> partial_part     = {{none, none, none}};
+    std::array<double, 3>       partial_weight   = {{0, 0, 0}};
+    std::array<double, 3>       packing_pressure = {{0, 0, 0}};
+    for (unsigned int k = 0; k < n_parts; ++k)
+      {
+        const FaceReading reading =
+          read_face(phi_cell, neighbours[k], p_c, step_size, c.contact_neighbours[k]);
+        const unsigned int axis = reading.axis;
+        axis_of_part[k]         = axis;
+        offset[k]               = reading.offset;
+        count[axis] += share_of_face[k];
+        length[k] = reading.length;
+        if (reading.holds_top_of_packing && reading.packing_pressure > packing_pressure[axis])
+          {
+            partial_part[axis]     = k;
+            partial_weight[axis]   = reading.partial_weight;
+            packing_pressure[axis] = reading.packing_pressure;
+          }
+      }
     // The share of the packing's gradient in the axis's g: 1 where
     // clear fluid lies beyond the cell (phi 0 on the side away from the
     // packing, or the domain boundary), falling to 0 where that side
@@ -251,26 +278,85 @@ namespace dilatant
     // centre differences hold), like s of the packed reading.
     std::array<double, 3> share = {{0, 0, 0}};
     for (unsigned int d = 0; d < dim; ++d)
-      if (partial_face[d] != none)
-        {
-          const auto   across = cell_across(phi_cell, partial_face[d] ^ 1); // opposite face
-          const double phi_beyond =
-            across.state() == IteratorState::valid ? inputs.packing(across).phi : 0.;
-          share[d] = partial_cell_surface_share(phi_beyond, own.phi);
-        }
-    for (const unsigned int f : phi_cell->face_indices())
+      if (partial_part[d] != none)
+        share[d] = partial_cell_surface_share(
+          phi_across(phi_cell, c.contact_neighbours[partial_part[d]].face_no ^ 1), // opposite face
+          own.phi);
+    for (unsigned int k = 0; k < n_parts; ++k)
       {
-        auto              &face          = c.contact_faces[f];
-        const unsigned int axis          = axis_of_face[f];
-        const double       centre_weight = length[f] != 0 ? 1. / (length[f] * count[axis]) : 0.;
-        face.gradient_weight[axis]       = (1 - share[axis]) * centre_weight;
-        if (f == partial_face[axis])
+        auto              &part          = c.contact_neighbours[k];
+        const unsigned int axis          = axis_of_part[k];
+        const double       centre_weight = length[k] != 0 ? 1. / (length[k] * count[axis]) : 0.;
+        part.gradient_weight[axis]       = (1 - share[axis]) * centre_weight * share_of_face[k];
+        if (k == partial_part[axis])
           {
-            face.gradient_weight[axis] += share[axis] * partial_weight[axis];
-            face.own_pressure_factor =
-              (1 - share[axis]) * centre_weight / face.gradient_weight[axis];
+            part.gradient_weight[axis] += share[axis] * partial_weight[axis];
+            part.own_pressure_factor =
+              (1 - share[axis]) * centre_weight * share_of_face[k] / part.gradient_weight[axis];
           }
       }
+    remove_off_axis_offsets(axis_of_part, offset, c);
+  }
+
+
+
+  template <int dim>
+  void
+  ContactPressureGradient<dim>::remove_off_axis_offsets(
+    const std::vector<unsigned int>   &axis_of_part,
+    const std::vector<Tensor<1, dim>> &offset,
+    FlowCoefficients<dim>             &c) const
+  {
+    // A difference along axis a to a point beside the axis (a neighbour
+    // across a face that meets finer or coarser cells) also holds g_b d_b
+    // of the other axes b: g_a - sum_b C_ab g_b, C_ab = sum_{n on a} w_n d_n,b,
+    // takes it out, so that a linear pressure gives its gradient exactly.
+    // As g_b is linear in the pressures, this moves weight to the parts
+    // of axis b. On meshes without hanging faces every C_ab is 0.
+    double C[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    bool   beside  = false;
+    auto  &parts   = c.contact_neighbours;
+    for (unsigned int k = 0; k < parts.size(); ++k)
+      for (unsigned int b = 0; b < dim; ++b)
+        // (Offsets of round-off size, as on a uniform mesh, are none.)
+        if (b != axis_of_part[k] &&
+            std::abs(offset[k][b]) > 1e-10 * std::abs(offset[k][axis_of_part[k]]))
+          {
+            C[axis_of_part[k]][b] += parts[k].gradient_weight[axis_of_part[k]] * offset[k][b];
+            beside = true;
+          }
+    if (!beside)
+      return;
+    for (unsigned int k = 0; k < parts.size(); ++k)
+      {
+        const unsigned int b = axis_of_part[k];
+        for (unsigned int a = 0; a < dim; ++a)
+          if (a != b)
+            parts[k].gradient_weight[a] -= C[a][b] * parts[k].gradient_weight[b];
+      }
+  }
+
+
+
+  template <int dim>
+  double
+  ContactPressureGradient<dim>::phi_across(
+    const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
+    const unsigned int                                    f) const
+  {
+    const auto across = cell_across(phi_cell, f);
+    if (across.state() != IteratorState::valid)
+      return 0;
+    if (!across->has_children())
+      return inputs.packing(across).phi;
+    AssertThrow(!phi_cell->at_boundary(f),
+                ExcMessage("The contact pressure across a periodic boundary needs "
+                           "cells of one size on its two sides."));
+    const unsigned int n   = phi_cell->face(f)->n_children();
+    double             sum = 0;
+    for (unsigned int sf = 0; sf < n; ++sf)
+      sum += inputs.packing(phi_cell->neighbor_child_on_subface(f, sf)).phi;
+    return sum / n;
   }
 
   template class ContactPressureGradient<2>;

@@ -79,7 +79,8 @@ namespace dilatant
     if (contact_pressure_coupling)
       {
         // The reconstructed contact-pressure gradient couples the rows of
-        // a cell to the DoFs of its face neighbours (interior faces, as in
+        // a cell to the DoFs of its face neighbours (interior faces, each
+        // finer cell across a face that meets finer cells, as in
         // assemble()); through the constraints, e.g. periodic ones, this
         // reaches beyond face neighbours, so the pattern is built the way
         // the matrix is assembled.
@@ -92,8 +93,14 @@ namespace dilatant
               for (const unsigned int f : cell->face_indices())
                 if (!cell->at_boundary(f))
                   {
-                    cell->neighbor(f)->get_dof_indices(other);
-                    constraints.add_entries_local_to_global(own, other, sparsity, false);
+                    const auto neighbor = cell->neighbor(f);
+                    const unsigned int n = neighbor->has_children() ? cell->face(f)->n_children() : 1;
+                    for (unsigned int sf = 0; sf < n; ++sf)
+                      {
+                        (neighbor->has_children() ? cell->neighbor_child_on_subface(f, sf) : neighbor)
+                          ->get_dof_indices(other);
+                        constraints.add_entries_local_to_global(own, other, sparsity, false);
+                      }
                   }
             }
       }
@@ -161,6 +168,9 @@ namespace dilatant
                          face_quadrature,
                          update_values | update_normal_vectors |
                            update_quadrature_points | update_JxW_values)
+        , fe_subface_values(fe,
+                            face_quadrature,
+                            update_values | update_normal_vectors | update_JxW_values)
         , fe_neighbor_values(fe, quadrature, update_gradients | update_JxW_values)
         , face_phi(face_quadrature.size())
         , matrix(n_dofs, n_dofs)
@@ -193,6 +203,7 @@ namespace dilatant
       const QGauss<dim - 1> face_quadrature;
       FEValues<dim>         fe_values;
       FEFaceValues<dim>     fe_face_values;
+      FESubfaceValues<dim>  fe_subface_values;
       FEValues<dim>         fe_neighbor_values;
       std::vector<double>   face_phi;
       FlowCoefficients<dim> c;
@@ -359,7 +370,8 @@ namespace dilatant
     /**
      * The cell's fluxes of each solid shape function: through its faces
      * (plain and upwind-weighted) and the integral of its part without
-     * face flux, v - Pi v (int_K Pi v = sum_F flux_F (x_F - x_K)).
+     * face flux, v - Pi v (int_K Pi v = sum_F flux_F (x_F - x_K), F the
+     * faces, or the subfaces of a face that meets finer cells).
      */
     template <int dim, typename Cell>
     void
@@ -371,22 +383,42 @@ namespace dilatant
       for (unsigned int k = 0; k < a.n_q; ++k)
         for (unsigned int i = 0; i < a.n_dofs; ++i)
           a.non_flux_part[i] += a.fe_values[a.solid].value(i, k) * a.fe_values.JxW(k);
+      const auto add_face_part = [&](const FEFaceValuesBase<dim> &values,
+                                     const Tensor<1, dim>         &lever,
+                                     const double                  upwind_ratio) {
+        for (unsigned int k = 0; k < a.face_quadrature.size(); ++k)
+          {
+            const Tensor<1, dim> &n   = values.normal_vector(k);
+            const double          JxW = values.JxW(k);
+            for (unsigned int i = 0; i < a.n_dofs; ++i)
+              {
+                const double flux = (values[a.solid].value(i, k) * n) * JxW;
+                a.solid_flux[i] += flux;
+                a.compaction_flux[i] += upwind_ratio * flux;
+                a.non_flux_part[i] -= flux * lever;
+              }
+          }
+      };
       for (const unsigned int face_no : cell->face_indices())
         {
-          a.fe_face_values.reinit(cell, face_no);
-          const Tensor<1, dim> lever = cell->face(face_no)->center() - cell->center();
-          const double upwind_ratio  = a.c.contact_faces[face_no].upwind_ratio;
-          for (unsigned int k = 0; k < a.face_quadrature.size(); ++k)
+          const double upwind_ratio = a.c.contact_faces[face_no].upwind_ratio;
+          // A face that meets finer cells: Pi v by subfaces, each with its
+          // own lever, so that the finer cells' levers meet it and a
+          // linear pressure has no jump across the face.
+          if (!cell->at_boundary(face_no) && cell->neighbor(face_no)->has_children())
+            for (unsigned int sf = 0; sf < cell->face(face_no)->n_children(); ++sf)
+              {
+                a.fe_subface_values.reinit(cell, face_no, sf);
+                add_face_part(a.fe_subface_values,
+                              cell->face(face_no)->child(sf)->center() - cell->center(),
+                              upwind_ratio);
+              }
+          else
             {
-              const Tensor<1, dim> &n   = a.fe_face_values.normal_vector(k);
-              const double          JxW = a.fe_face_values.JxW(k);
-              for (unsigned int i = 0; i < a.n_dofs; ++i)
-                {
-                  const double flux = (a.fe_face_values[a.solid].value(i, k) * n) * JxW;
-                  a.solid_flux[i] += flux;
-                  a.compaction_flux[i] += upwind_ratio * flux;
-                  a.non_flux_part[i] -= flux * lever;
-                }
+              a.fe_face_values.reinit(cell, face_no);
+              add_face_part(a.fe_face_values,
+                            cell->face(face_no)->center() - cell->center(),
+                            upwind_ratio);
             }
         }
     }
@@ -416,9 +448,8 @@ namespace dilatant
       // g at the start of the step, and the weight of the cell's own
       // implicit change in it.
       Tensor<1, dim> g_start, g_own;
-      for (const unsigned int f : cell->face_indices())
+      for (const auto &face : c.contact_neighbours)
         {
-          const auto  &face = c.contact_faces[f];
           const double neighbor_start =
             face.neighbor_in_contact ? face.neighbor_pressure_start : 0.;
           const double own = face.own_pressure_factor;
@@ -453,13 +484,15 @@ namespace dilatant
                                 const AffineConstraints<double> &constraints,
                                 Matrix                          &matrix)
     {
-      for (const unsigned int f : cell->face_indices())
+      for (const auto &face : a.c.contact_neighbours)
         {
-          const auto &face = a.c.contact_faces[f];
           if (!face.neighbor_in_contact || face.neighbor_bulk_viscosity == 0 ||
               face.gradient_weight.norm() == 0)
             continue;
-          const auto neighbor = cell->neighbor(f);
+          const auto neighbor =
+            face.subface_no == numbers::invalid_unsigned_int ?
+              cell->neighbor(face.face_no) :
+              cell->neighbor_child_on_subface(face.face_no, face.subface_no);
           a.fe_neighbor_values.reinit(neighbor);
           std::fill(a.neighbor_flux.begin(), a.neighbor_flux.end(), 0.);
           for (unsigned int k = 0; k < a.n_q; ++k)

@@ -109,6 +109,10 @@ namespace dilatant
   {
     const auto &phi  = transport.solid_fraction();
     const auto &dofs = transport.get_dof_handler();
+    AssertThrow(!dofs.get_triangulation().has_hanging_nodes(),
+                dealii::ExcMessage("The 'Deposit' measures need a mesh of columns of "
+                                   "cells of one width: leave 'Mesh refinement/Minimum "
+                                   "refinement level' at 0."));
     // The cells of each column, keyed by the column's right edge in units of
     // 1e-9 m so that the cells of one column share it exactly: the left
     // edge, then (bottom, top, phi) of each cell.

@@ -58,7 +58,7 @@ namespace dilatant
   {
     geometry.create_coarse_mesh(triangulation);
     boundary_conditions.make_periodic(triangulation);
-    triangulation.refine_global(mesh_refinement.initial_global_refinement);
+    mesh_refinement.refine_initial_mesh(triangulation);
 
     flow_system.setup_dofs(
       [this](const DoFHandler<dim> &dofs, AffineConstraints<double> &c) {

@@ -32,8 +32,9 @@ namespace dilatant
    * face, the surface of the packing; wall faces are left out. With 'linear
    * profile' a neighbour with little pressure holds the surface inside it,
    * and a cell with little pressure next to a packing takes that packing's
-   * gradient (packing_surface.h). The cells must be rectangles with one
-   * neighbour per face (the tank meshes are).
+   * gradient (packing_surface.h). The cells must be rectangles (the tank
+   * meshes are); a face that meets finer cells gives one term per finer
+   * cell, each with its share of the face.
    */
   template <int dim>
   class ContactPressureGradient
@@ -100,7 +101,17 @@ namespace dilatant
       bool         holds_top_of_packing = false;
       double       partial_weight       = 0;
       double       packing_pressure     = 0;
+      /** The point of the difference (neighbour centre, or the face)
+       *  minus the cell centre. */
+      dealii::Tensor<1, dim> offset;
     };
+
+    /** Correct the weights of c.contact_neighbours for differences taken
+     *  to points beside their axis. */
+    void
+    remove_off_axis_offsets(const std::vector<unsigned int>           &axis_of_part,
+                            const std::vector<dealii::Tensor<1, dim>> &offset,
+                            FlowCoefficients<dim>                     &c) const;
 
     /** dt phi dp_c/dphi of a packing (Pa s). */
     double
@@ -131,14 +142,21 @@ namespace dilatant
                          double                                                        step_size,
                          FlowCoefficients<dim>                                        &c);
 
-    /** Read the neighbour across interior face @p f; sets the neighbour's
-     *  fields of @p face when its packing is in contact. */
+    /** Read @p neighbor, across face face.face_no (or one of its
+     *  subfaces); sets the neighbour's fields of @p face when its packing
+     *  is in contact. */
     FaceReading
     read_face(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
-              unsigned int                                                  f,
+              const typename dealii::DoFHandler<dim>::cell_iterator        &neighbor,
               double                                                        p_c,
               double                                                        step_size,
-              typename FlowCoefficients<dim>::ContactFace                  &face);
+              typename FlowCoefficients<dim>::ContactNeighbour             &face);
+
+    /** phi across face @p f: of the neighbour, the mean of the finer
+     *  neighbours across it, or 0 on the domain boundary. */
+    double
+    phi_across(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
+               unsigned int                                                  f) const;
 
     /** int_f u_s . n over each face f of the cell, u_s of @p flow_vector. */
     void

@@ -109,13 +109,13 @@ namespace dilatant
      * between cells, and on the rest of the solid velocity (cell-interior
      * and tangential parts) through a gradient g reconstructed from the
      * face neighbours, also implicit:
-     *   g = sum_faces gradient_weight_f (p_c,neighbour - p_c),
+     *   g = sum_neighbours gradient_weight_n (p_c,neighbour - p_c),
      * where the neighbour's p_c enters if its grains touch, and 0 (the
      * surface of the packing) if not; wall faces have weight 0. Where the
      * cell holds only the top of its neighbour's packing ('Packing
      * surface/Cell pressure gradient = linear profile') its own p_c enters that face's
      * term only in part:
-     *   g = sum_faces gradient_weight_f (p_c,neighbour - own_pressure_factor_f p_c),
+     *   g = sum_neighbours gradient_weight_n (p_c,neighbour - own_pressure_factor_n p_c),
      * own_pressure_factor = 0 where the cell is all surface (clear fluid
      * beyond it). See doc/model.md, "Contact pressure".
      *
@@ -130,17 +130,28 @@ namespace dilatant
      */
     struct ContactFace
     {
-      double                 upwind_ratio = 1;
+      double upwind_ratio = 1;
+    };
+    /**
+     * The part of g from one face neighbour: the neighbour across face
+     * face_no, or, where that face meets finer cells, the one across its
+     * subface subface_no (each of them with its share of the face).
+     */
+    struct ContactNeighbour
+    {
+      unsigned int           face_no    = 0;
+      unsigned int           subface_no = dealii::numbers::invalid_unsigned_int;
       dealii::Tensor<1, dim> gradient_weight; // 1/m
-      bool                   neighbor_in_contact    = false;
-      double                 own_pressure_factor    = 1;
+      bool                   neighbor_in_contact     = false;
+      double                 own_pressure_factor     = 1;
       double                 neighbor_pressure_start = 0;
       double                 neighbor_bulk_viscosity = 0;
     };
-    bool                     contact                = false;
-    double                   contact_pressure_start = 0;
-    double                   contact_bulk_viscosity = 0;
-    std::vector<ContactFace> contact_faces;
+    bool                          contact                = false;
+    double                        contact_pressure_start = 0;
+    double                        contact_bulk_viscosity = 0;
+    std::vector<ContactFace>      contact_faces;
+    std::vector<ContactNeighbour> contact_neighbours;
   };
 
   /** Fills FlowCoefficients on a cell, and phi on its boundary faces. */
