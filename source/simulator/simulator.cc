@@ -129,6 +129,12 @@ namespace dilatant
                   "Deposit/" + deposit_entry,
                   prm.get(std::vector<std::string>{"Deposit"}, deposit_entry),
                   "the deposit needs 'Two-phase flow/Transport solid fraction = true'");
+    require_entry(!deposit.enabled() || (mesh_refinement.minimum_level_expression == "0" &&
+                                         mesh_refinement.adaptation_interval == 0),
+                  "Deposit/" + deposit_entry,
+                  prm.get(std::vector<std::string>{"Deposit"}, deposit_entry),
+                  "the deposit measures need columns of cells of one width: no 'Mesh "
+                  "refinement/Minimum refinement level' and no mesh adaptation");
     create_step_size_limits();
     postprocessors = create_postprocessors(two_phase_flow,
                                            granular,
@@ -190,6 +196,13 @@ namespace dilatant
           }
         previous_step_size = step_size;
         record_step(step, time, step_size, flow);
+        bdf_restart = false;
+        if (mesh_refinement.adapt_after(step) && !time_step_control.finished(time))
+          {
+            adapt_mesh(time);
+            // BDF restarts with one BDF1 step on the new mesh.
+            bdf_restart = true;
+          }
       }
     write_solid_fraction_rows(output_directory + "/solid_fraction_rows.txt", time);
     log << "Run finished at t = " << time << " s after " << step << " steps; output in '"
@@ -291,6 +304,9 @@ namespace dilatant
                    static_cast<unsigned long long>(
                      std::accumulate(blocks.begin(), blocks.end(), types::global_dof_index(0))));
     statistics.add("Solid volume per unit width (m^2)", solid_volume);
+    if (mesh_refinement.adaptation_interval > 0)
+      statistics.add("Solid volume change by the last mesh adaptation (relative)",
+                     adaptation_volume_change);
 
     log << "Step " << std::setw(5) << step << std::scientific << std::setprecision(6)
         << "  t = " << time << " s  dt = " << step_size << " s  solid volume = " << solid_volume

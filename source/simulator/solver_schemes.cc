@@ -29,7 +29,9 @@ namespace dilatant
     state.older               = &flow_older;
     state.time                = time;
     state.step_size           = step_size;
-    state.bdf           = two_phase_flow.bdf_weights(step_size, previous_step_size, step);
+    state.bdf           = two_phase_flow.bdf_weights(step_size,
+                                                     bdf_restart ? 0. : previous_step_size,
+                                                     step);
     state.rheology      = &rheology.law;
     state.granular      = &granular;
     state.previous_pass = previous_pass;

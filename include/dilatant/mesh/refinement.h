@@ -1,10 +1,13 @@
 #ifndef dilatant_mesh_refinement_h
 #define dilatant_mesh_refinement_h
 
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/distributed/tria.h>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace dilatant
 {
@@ -28,9 +31,34 @@ namespace dilatant
     void
     refine_initial_mesh(dealii::parallel::distributed::Triangulation<dim> &triangulation) const;
 
+    /** The smallest level allowed at @p centre ('Minimum refinement level'). */
+    template <int dim>
+    unsigned int
+    minimum_level(const dealii::Point<dim> &centre) const;
+
+    /** Whether the mesh is adapted after step @p step (1, 2, ...). */
+    bool
+    adapt_after(const unsigned int step) const
+    {
+      return adaptation_interval > 0 && step % adaptation_interval == 0;
+    }
+
     unsigned int initial_global_refinement = 0;
     /** 'Minimum refinement level': a function of x and y. */
     std::string minimum_level_expression = "0";
+
+    /** Mesh adaptation during the run (0: never). */
+    unsigned int adaptation_interval = 0;
+    unsigned int maximum_level       = 12;
+    double       refinement_fraction = 0.3;
+    double       coarsening_fraction = 0.05;
+    /** The indicators, each with its weight; merged by max (else sum). */
+    std::vector<std::string> criteria;
+    std::vector<double>      criteria_weights;
+    bool                     merge_by_maximum = true;
+
+  private:
+    std::shared_ptr<dealii::FunctionParser<2>> minimum_level_function;
   };
 } // namespace dilatant
 

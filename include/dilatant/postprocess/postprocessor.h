@@ -85,6 +85,16 @@ namespace dilatant
     execute(const StepRecord<dim>      &record,
             Statistics                 &statistics,
             dealii::ConditionalOStream &log) = 0;
+
+    /**
+     * The cell fields (ghosted, the layout of phi) this postprocessor
+     * keeps from step to step; they move with the mesh when it is adapted.
+     */
+    virtual std::vector<dealii::TrilinosWrappers::MPI::Vector *>
+    kept_cell_fields()
+    {
+      return {};
+    }
   };
   /**
    * The postprocessors a scene needs, in the order of the log: the flow

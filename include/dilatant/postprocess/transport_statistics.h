@@ -20,6 +20,14 @@ namespace dilatant
     void
     execute(const StepRecord<dim> &, Statistics &, dealii::ConditionalOStream &) override;
 
+    std::vector<dealii::TrilinosWrappers::MPI::Vector *>
+    kept_cell_fields() override
+    {
+      if (initial_solid_fraction.size() == 0)
+        return {};
+      return {&initial_solid_fraction};
+    }
+
   private:
     const bool contact_pressure;
     /** phi of the first recorded step (t = 0, or the start of settling). */

@@ -145,6 +145,17 @@ namespace dilatant
     void
     set_cell_fields(const CellFields &fields);
 
+    // mesh_adaptation.cc
+    /** Per active cell: the merged, normalised indicators of 'Mesh
+     *  refinement/Refinement criteria' (0 on cells not owned here). */
+    dealii::Vector<float>
+    refinement_indicators() const;
+    /** Refine and coarsen the mesh by the indicators, and carry the flow
+     *  solutions, phi, phi_pl and p_ss to it; at @p time (for the
+     *  constraints). */
+    void
+    adapt_mesh(const double time);
+
     // helper_functions.cc
     /**
      * Write phi per row of cells (same centre height): mean, smallest and
@@ -196,6 +207,10 @@ namespace dilatant
     double initial_solid_volume = 0;
     /** Width of the smallest cell (m). */
     double smallest_cell = 0;
+    /** Whether the next step starts BDF anew (the mesh was adapted). */
+    bool bdf_restart = false;
+    /** Relative change of the solid volume by the last mesh adaptation. */
+    double adaptation_volume_change = 0;
 
     TankGeometry<dim>        geometry;
     MeshRefinement           mesh_refinement;

@@ -1,0 +1,186 @@
+#include <dilatant/discretization/cell_field.h>
+#include <dilatant/discretization/cell_neighbours.h>
+#include <dilatant/simulator/simulator.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/fe/component_mask.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/numerics/error_estimator.h>
+
+#include <cmath>
+
+namespace dilatant
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** Per cell: the largest jump of phi to a face neighbour (each finer
+     *  cell across a face that meets finer cells; across a periodic
+     *  boundary too). */
+    template <int dim>
+    Vector<float>
+    packing_surface_indicator(const TransportSystem<dim> &transport)
+    {
+      const auto   &phi = transport.solid_fraction();
+      Vector<float> indicator(transport.get_dof_handler().get_triangulation().n_active_cells());
+      for (const auto &cell : transport.get_dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const double own     = cell_value(phi, cell);
+            double       largest = 0;
+            for (const unsigned int f : cell->face_indices())
+              {
+                const auto across = cell_across(cell, f);
+                if (across.state() != IteratorState::valid)
+                  continue;
+                if (!across->has_children())
+                  largest = std::max(largest, std::abs(cell_value(phi, across) - own));
+                else
+                  for (unsigned int sf = 0; sf < cell->face(f)->n_children(); ++sf)
+                    largest = std::max(
+                      largest, std::abs(cell_value(phi, cell->neighbor_child_on_subface(f, sf)) - own));
+              }
+            indicator[cell->active_cell_index()] = largest;
+          }
+      return indicator;
+    }
+
+    /** Kelly's estimate of the components of @p mask of a flow solution. */
+    template <int dim>
+    Vector<float>
+    kelly_indicator(const DoFHandler<dim>               &flow_dofs,
+                    const TrilinosWrappers::MPI::Vector &ghosted_flow,
+                    const ComponentMask                 &mask)
+    {
+      Vector<float> indicator(flow_dofs.get_triangulation().n_active_cells());
+      KellyErrorEstimator<dim>::estimate(flow_dofs,
+                                         QGauss<dim - 1>(3),
+                                         {},
+                                         ghosted_flow,
+                                         indicator,
+                                         mask,
+                                         nullptr,
+                                         numbers::invalid_unsigned_int,
+                                         flow_dofs.get_triangulation().locally_owned_subdomain());
+      return indicator;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  Vector<float>
+  Simulator<dim>::refinement_indicators() const
+  {
+    const DoFHandler<dim>        &flow_dofs = flow_system.get_dof_handler();
+    TrilinosWrappers::MPI::Vector ghosted   = flow_system.make_ghosted_vector();
+    ghosted                                 = flow_solution;
+    const unsigned int n_components         = 2 * dim + 1;
+    const auto         components           = [&](const unsigned int first, const unsigned int n) {
+      std::vector<bool> selected(n_components, false);
+      for (unsigned int c = first; c < first + n; ++c)
+        selected[c] = true;
+      return ComponentMask(selected);
+    };
+
+    Vector<float> merged(triangulation.n_active_cells());
+    for (unsigned int k = 0; k < mesh_refinement.criteria.size(); ++k)
+      {
+        const std::string &criterion = mesh_refinement.criteria[k];
+        Vector<float>      indicator =
+          criterion == "packing surface" ? packing_surface_indicator(transport_system) :
+          criterion == "solid velocity"  ? kelly_indicator(flow_dofs, ghosted, components(0, dim)) :
+                                           kelly_indicator(flow_dofs, ghosted, components(2 * dim, 1));
+        // Normalised by the largest value over all ranks (ASPECT's merge).
+        const double largest = Utilities::MPI::max(double(indicator.linfty_norm()), comm);
+        if (largest > 0)
+          indicator *= mesh_refinement.criteria_weights[k] / largest;
+        for (unsigned int i = 0; i < merged.size(); ++i)
+          merged[i] = mesh_refinement.merge_by_maximum ? std::max(merged[i], indicator[i]) :
+                                                         merged[i] + indicator[i];
+      }
+    return merged;
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::adapt_mesh(const double time)
+  {
+    TimerOutput::Scope scope(timer, "mesh adaptation");
+    const double       volume_before = transport_system.solid_volume();
+    const unsigned int cells_before  = triangulation.n_global_active_cells();
+
+    parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+      triangulation,
+      refinement_indicators(),
+      mesh_refinement.refinement_fraction,
+      mesh_refinement.coarsening_fraction);
+    // Levels between the minimum-level function and the maximum level.
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const unsigned int level   = cell->level();
+          const unsigned int minimum = mesh_refinement.minimum_level(cell->center());
+          if (level >= mesh_refinement.maximum_level)
+            cell->clear_refine_flag();
+          if (level <= minimum)
+            cell->clear_coarsen_flag();
+          if (level < minimum)
+            cell->set_refine_flag();
+        }
+
+    // The flow solutions (ghosted, as SolutionTransfer reads them) and the
+    // cell fields that exist in this scene.
+    TrilinosWrappers::MPI::Vector solution = flow_system.make_ghosted_vector();
+    solution                                = flow_solution;
+    parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector> flow_transfer(
+      flow_system.get_dof_handler());
+    triangulation.prepare_coarsening_and_refinement();
+    flow_transfer.prepare_for_coarsening_and_refinement({&solution, &flow_old, &flow_older});
+    std::vector<TrilinosWrappers::MPI::Vector *> cell_fields;
+    for (auto *field : {&granular.phi_pl, &granular.p_ss})
+      if (field->size() != 0)
+        cell_fields.push_back(field);
+    for (const auto &postprocessor : postprocessors)
+      for (auto *field : postprocessor->kept_cell_fields())
+        cell_fields.push_back(field);
+    transport_system.prepare_for_mesh_change(
+      std::vector<const TrilinosWrappers::MPI::Vector *>(cell_fields.begin(), cell_fields.end()));
+
+    triangulation.execute_coarsening_and_refinement();
+
+    flow_system.setup_dofs(
+      [this, time](const DoFHandler<dim> &dofs, AffineConstraints<double> &c) {
+        boundary_conditions.make_flow_constraints(dofs, c, time);
+      },
+      !boundary_conditions.pressure_is_prescribed());
+    std::vector<TrilinosWrappers::MPI::Vector> owned(3, flow_system.make_owned_vector());
+    std::vector<TrilinosWrappers::MPI::Vector *> targets{&owned[0], &owned[1], &owned[2]};
+    flow_transfer.interpolate(targets);
+    // Values at new hanging nodes follow their constraints.
+    for (auto &v : owned)
+      flow_system.get_constraints().distribute(v);
+    flow_solution = owned[0];
+    flow_old      = flow_system.make_ghosted_vector();
+    flow_old      = owned[1];
+    flow_older    = flow_system.make_ghosted_vector();
+    flow_older    = owned[2];
+    flow_solver.clear();
+
+    transport_system.finish_mesh_change(cell_fields);
+    smallest_cell = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(double(dim));
+
+    adaptation_volume_change = (transport_system.solid_volume() - volume_before) / volume_before;
+    log << "      mesh adapted: " << cells_before << " -> "
+        << triangulation.n_global_active_cells() << " cells, smallest "
+        << smallest_cell << " m; solid volume changed by "
+        << adaptation_volume_change << " (relative)" << std::endl;
+  }
+
+  template class Simulator<2>;
+} // namespace dilatant
