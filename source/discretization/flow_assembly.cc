@@ -1,0 +1,480 @@
+// FlowSystem::assemble: the momentum and continuity terms of one cell, the
+// contact pressure (cell-wise, with its reconstructed gradient and the
+// neighbours' implicit parts) and the boundary part of the continuity.
+#include <dilatant/discretization/flow_system.h>
+#include <dilatant/physics/strain_rate.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+namespace dilatant
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /**
+     * What the assembly of one cell works with: the FE evaluators, the
+     * coefficients, the shape functions at one quadrature point, the
+     * contact pressure's per-cell integrals, and the local matrices.
+     */
+    template <int dim>
+    struct CellAssembly
+    {
+      CellAssembly(const FiniteElement<dim> &fe, const Quadrature<dim> &quadrature)
+        : n_q(quadrature.size())
+        , n_dofs(fe.n_dofs_per_cell())
+        , face_quadrature(3)
+        , fe_values(fe,
+                    quadrature,
+                    update_values | update_gradients | update_quadrature_points |
+                      update_JxW_values)
+        , fe_face_values(fe,
+                         face_quadrature,
+                         update_values | update_normal_vectors |
+                           update_quadrature_points | update_JxW_values)
+        , fe_subface_values(fe,
+                            face_quadrature,
+                            update_values | update_normal_vectors | update_JxW_values)
+        , fe_neighbor_values(fe, quadrature, update_gradients | update_JxW_values)
+        , face_phi(face_quadrature.size())
+        , matrix(n_dofs, n_dofs)
+        , preconditioner(n_dofs, n_dofs)
+        , neighbor_matrix(n_dofs, n_dofs)
+        , rhs(n_dofs)
+        , dof_indices(n_dofs)
+        , neighbor_dof_indices(n_dofs)
+        , v_s(n_dofs)
+        , v_f(n_dofs)
+        , e_s(n_dofs)
+        , e_f(n_dofs)
+        , div_s(n_dofs)
+        , div_f(n_dofs)
+        , q(n_dofs)
+        , grad_q(n_dofs)
+        , grad_v_s(n_dofs)
+        , grad_v_f(n_dofs)
+        , newton_projection(n_dofs)
+        , pressure_weight(n_dofs)
+        , solid_flux(n_dofs)
+        , compaction_flux(n_dofs)
+        , neighbor_flux(n_dofs)
+        , non_flux_part(n_dofs)
+      {
+        c.resize(n_q);
+      }
+
+      const unsigned int n_q, n_dofs;
+      const QGauss<dim - 1> face_quadrature;
+      FEValues<dim>         fe_values;
+      FEFaceValues<dim>     fe_face_values;
+      FESubfaceValues<dim>  fe_subface_values;
+      FEValues<dim>         fe_neighbor_values;
+      std::vector<double>   face_phi;
+      FlowCoefficients<dim> c;
+
+      FullMatrix<double>                   matrix, preconditioner, neighbor_matrix;
+      Vector<double>                       rhs;
+      std::vector<types::global_dof_index> dof_indices, neighbor_dof_indices;
+
+      // Shape function values at one quadrature point.
+      std::vector<Tensor<1, dim>>          v_s, v_f;
+      std::vector<SymmetricTensor<2, dim>> e_s, e_f;
+      std::vector<double>                  div_s, div_f, q;
+      std::vector<Tensor<1, dim>>          grad_q;
+      std::vector<Tensor<2, dim>>          grad_v_s, grad_v_f;
+      // Newton: S^k : S(v_i) at the point, and int 2 (d eta_s/d p_s)
+      // S^k : S(v_i) over the cell.
+      std::vector<double> newton_projection, pressure_weight;
+      // For the contact pressure: the outward flux of each solid shape
+      // function (= the integral of its divergence); the same with each
+      // face's flux weighted by its upwind ratio (the cell's change of phi
+      // in the transport step, up to -dt phi_K / |K|); the flux on a
+      // neighbour; the integral of the part without face flux, v - Pi v.
+      std::vector<double>         solid_flux, compaction_flux, neighbor_flux;
+      std::vector<Tensor<1, dim>> non_flux_part;
+
+      const FEValuesExtractors::Vector solid{0}, fluid{dim};
+      const FEValuesExtractors::Scalar pressure{2 * dim};
+    };
+
+
+
+    template <int dim>
+    void
+    read_shape_functions(CellAssembly<dim> &a, const unsigned int k)
+    {
+      const FEValues<dim> &fv = a.fe_values;
+      for (unsigned int i = 0; i < a.n_dofs; ++i)
+        {
+          a.v_s[i]    = fv[a.solid].value(i, k);
+          a.v_f[i]    = fv[a.fluid].value(i, k);
+          a.e_s[i]    = fv[a.solid].symmetric_gradient(i, k);
+          a.e_f[i]    = fv[a.fluid].symmetric_gradient(i, k);
+          a.div_s[i]  = fv[a.solid].divergence(i, k);
+          a.div_f[i]  = fv[a.fluid].divergence(i, k);
+          a.q[i]      = fv[a.pressure].value(i, k);
+          a.grad_q[i] = fv[a.pressure].gradient(i, k);
+          if (a.c.advection)
+            {
+              a.grad_v_s[i] = fv[a.solid].gradient(i, k);
+              a.grad_v_f[i] = fv[a.fluid].gradient(i, k);
+            }
+        }
+    }
+
+
+
+    /**
+     * Newton term of a strain-rate dependent solid viscosity at point k:
+     * fills a_i = S^k : S(v_i) = e^k : e(v_i) - tr e^k div v_i / 3, adds
+     * its right-hand side and the cell integral of its pressure slope, and
+     * returns the tangent factor of the matrix (0: no Newton term here).
+     */
+    template <int dim>
+    double
+    add_newton_right_hand_side(CellAssembly<dim> &a, const unsigned int k, const double JxW)
+    {
+      const FlowCoefficients<dim> &c = a.c;
+      if (!c.viscosity_tangent)
+        return 0;
+      const SymmetricTensor<2, dim> &e_k            = c.solid_strain_rate[k];
+      const double                   tr_k           = trace(e_k);
+      const double                   norm           = physics::deviatoric_square(e_k);
+      const double                   pressure_slope =
+        c.contact ? c.solid_viscosity_pressure_slope[k] : 0.;
+      if (!(norm > 0 && (c.solid_viscosity_slope[k] != 0 || pressure_slope != 0)))
+        return 0;
+      for (unsigned int i = 0; i < a.n_dofs; ++i)
+        {
+          a.newton_projection[i] = e_k * a.e_s[i] - tr_k * a.div_s[i] / 3;
+          a.rhs(i) += 2 * c.solid_viscosity_slope[k] * a.newton_projection[i] * JxW;
+          a.pressure_weight[i] += 2 * pressure_slope * a.newton_projection[i] * JxW;
+        }
+      return 2 * c.solid_viscosity_slope[k] / norm;
+    }
+
+
+
+    /**
+     * The terms of the two momentum equations and of the continuity at the
+     * quadrature points of the cell (h: its width, for the preconditioner).
+     */
+    template <int dim>
+    void
+    add_volume_terms(CellAssembly<dim> &a, const bool block_preconditioner, const double h)
+    {
+      const FlowCoefficients<dim> &c = a.c;
+      for (unsigned int k = 0; k < a.n_q; ++k)
+        {
+          read_shape_functions(a, k);
+
+          const double phi   = c.solid_fraction[k];
+          const double eta_s = c.solid_viscosity[k];
+          const double eta_f = c.fluid_viscosity[k];
+          const double beta  = c.drag[k];
+          const double m_s   = c.solid_mass[k];
+          const double m_f   = c.fluid_mass[k];
+          const double JxW   = a.fe_values.JxW(k);
+
+          const double tangent = add_newton_right_hand_side(a, k, JxW);
+
+          for (unsigned int i = 0; i < a.n_dofs; ++i)
+            {
+              for (unsigned int j = 0; j < a.n_dofs; ++j)
+                {
+                  // 2 eta S(u):grad v = 2 eta (e(u):e(v) - div u div v / 3)
+                  const double viscous =
+                    2 * eta_s * (a.e_s[j] * a.e_s[i] - a.div_s[j] * a.div_s[i] / 3) +
+                    2 * eta_f * (a.e_f[j] * a.e_f[i] - a.div_f[j] * a.div_f[i] / 3);
+                  const double inertia =
+                    m_s * (a.v_s[j] * a.v_s[i]) + m_f * (a.v_f[j] * a.v_f[i]);
+                  const double drag =
+                    beta * ((a.v_s[j] - a.v_f[j]) * (a.v_s[i] - a.v_f[i]));
+                  // phi grad p . v_s + (1-phi) grad p . v_f ...
+                  const double pressure_gradient =
+                    a.grad_q[j] * (phi * a.v_s[i] + (1 - phi) * a.v_f[i]);
+                  // ... and its adjoint, the mixture continuity
+                  // -q div(phi u_s + (1-phi) u_f) integrated by parts
+                  // (boundary term: add_continuity_boundary_terms).
+                  const double continuity =
+                    a.grad_q[i] * (phi * a.v_s[j] + (1 - phi) * a.v_f[j]);
+                  // Picard convection (a.grad) u . v of each phase.
+                  const double convection =
+                    c.advection ? (a.grad_v_s[j] * c.solid_advection[k]) * a.v_s[i] +
+                                    (a.grad_v_f[j] * c.fluid_advection[k]) * a.v_f[i] :
+                                  0.;
+                  const double newton =
+                    tangent != 0 ?
+                      tangent * a.newton_projection[j] * a.newton_projection[i] :
+                      0.;
+                  a.matrix(i, j) += (viscous + inertia + drag + pressure_gradient +
+                                     continuity + convection + newton) *
+                                    JxW;
+                  if (block_preconditioner)
+                    {
+                      const double darcy =
+                        (1 - phi) * (1 - phi) / (beta + (eta_s + eta_f) / (h * h));
+                      const double mass =
+                        phi * phi / eta_s + (1 - phi) * (1 - phi) / eta_f;
+                      a.preconditioner(i, j) +=
+                        (viscous + inertia + drag + convection + mass * a.q[j] * a.q[i] +
+                         darcy * (a.grad_q[j] * a.grad_q[i])) *
+                        JxW;
+                    }
+                }
+              a.rhs(i) += (c.solid_force[k] * a.v_s[i] + c.fluid_force[k] * a.v_f[i] -
+                           c.mass_source[k] * a.q[i]) *
+                          JxW;
+            }
+        }
+    }
+
+
+
+    /**
+     * The cell's fluxes of each solid shape function: through its faces
+     * (plain and upwind-weighted) and the integral of its part without
+     * face flux, v - Pi v (int_K Pi v = sum_F flux_F (x_F - x_K), F the
+     * faces, or the subfaces of a face that meets finer cells).
+     */
+    template <int dim, typename Cell>
+    void
+    compute_solid_fluxes(CellAssembly<dim> &a, const Cell &cell)
+    {
+      std::fill(a.solid_flux.begin(), a.solid_flux.end(), 0.);
+      std::fill(a.compaction_flux.begin(), a.compaction_flux.end(), 0.);
+      std::fill(a.non_flux_part.begin(), a.non_flux_part.end(), Tensor<1, dim>());
+      for (unsigned int k = 0; k < a.n_q; ++k)
+        for (unsigned int i = 0; i < a.n_dofs; ++i)
+          a.non_flux_part[i] += a.fe_values[a.solid].value(i, k) * a.fe_values.JxW(k);
+      const auto add_face_part = [&](const FEFaceValuesBase<dim> &values,
+                                     const Tensor<1, dim>         &lever,
+                                     const double                  upwind_ratio) {
+        for (unsigned int k = 0; k < a.face_quadrature.size(); ++k)
+          {
+            const Tensor<1, dim> &n   = values.normal_vector(k);
+            const double          JxW = values.JxW(k);
+            for (unsigned int i = 0; i < a.n_dofs; ++i)
+              {
+                const double flux = (values[a.solid].value(i, k) * n) * JxW;
+                a.solid_flux[i] += flux;
+                a.compaction_flux[i] += upwind_ratio * flux;
+                a.non_flux_part[i] -= flux * lever;
+              }
+          }
+      };
+      for (const unsigned int face_no : cell->face_indices())
+        {
+          const double upwind_ratio = a.c.contact_faces[face_no].upwind_ratio;
+          // A face that meets finer cells: Pi v by subfaces, each with its
+          // own lever, so that the finer cells' levers meet it and a
+          // linear pressure has no jump across the face.
+          if (!cell->at_boundary(face_no) && cell->neighbor(face_no)->has_children())
+            for (unsigned int sf = 0; sf < cell->face(face_no)->n_children(); ++sf)
+              {
+                a.fe_subface_values.reinit(cell, face_no, sf);
+                add_face_part(a.fe_subface_values,
+                              cell->face(face_no)->child(sf)->center() - cell->center(),
+                              upwind_ratio);
+              }
+          else
+            {
+              a.fe_face_values.reinit(cell, face_no);
+              add_face_part(a.fe_face_values,
+                            cell->face(face_no)->center() - cell->center(),
+                            upwind_ratio);
+            }
+        }
+    }
+
+
+
+    /**
+     * The contact pressure of the cell, cell-wise: grad p_c tested with v_s
+     * is -int p_c div v_s + int g.(v_s - Pi v_s), with Pi v_s the
+     * lowest-order Raviart-Thomas interpolant of v_s (same face fluxes) and
+     * g the reconstructed gradient of p_c. The first part sees every jump
+     * of p_c; the second acts on the parts of v_s without face flux. Both
+     * use p_c at the end of the step; here the start value and the cell's
+     * own implicit change (the neighbours': add_neighbour_contact_terms).
+     * For a bed at rest both are exact: p_c jumps between cell centres by
+     * the weight between them, and g is the weight.
+     */
+    template <int dim, typename Cell>
+    void
+    add_own_contact_terms(CellAssembly<dim> &a, const Cell &cell)
+    {
+      const FlowCoefficients<dim> &c = a.c;
+      compute_solid_fluxes(a, cell);
+
+      const double p_start = c.contact_pressure_start;
+      const double zeta_K  = c.contact_bulk_viscosity / cell->measure();
+      // g at the start of the step, and the weight of the cell's own
+      // implicit change in it.
+      Tensor<1, dim> g_start, g_own;
+      for (const auto &face : c.contact_neighbours)
+        {
+          const double neighbor_start =
+            face.neighbor_in_contact ? face.neighbor_pressure_start : 0.;
+          const double own = face.own_pressure_factor;
+          g_start += face.gradient_weight * (neighbor_start - own * p_start);
+          g_own += own * face.gradient_weight;
+        }
+      for (unsigned int i = 0; i < a.n_dofs; ++i)
+        {
+          a.rhs(i) += p_start * a.solid_flux[i] - a.non_flux_part[i] * g_start;
+          // Newton: the viscosity's dependence on p_s of the iterate (zero
+          // unless viscosity_tangent).
+          a.rhs(i) += a.pressure_weight[i] * c.solid_pressure_iterate_change;
+          const double row = zeta_K * (a.solid_flux[i] + a.non_flux_part[i] * g_own -
+                                       a.pressure_weight[i]);
+          if (row != 0)
+            for (unsigned int j = 0; j < a.n_dofs; ++j)
+              a.matrix(i, j) += row * a.compaction_flux[j];
+        }
+    }
+
+
+
+    /**
+     * The neighbours' implicit change in the cell's reconstructed gradient:
+     * a block coupling the cell's rows to each neighbour's solid DoFs,
+     * written to @p matrix directly.
+     */
+    template <int dim, typename Cell, typename Matrix>
+    void
+    add_neighbour_contact_terms(CellAssembly<dim>               &a,
+                                const Cell                      &cell,
+                                const AffineConstraints<double> &constraints,
+                                Matrix                          &matrix)
+    {
+      for (const auto &face : a.c.contact_neighbours)
+        {
+          if (!face.neighbor_in_contact || face.neighbor_bulk_viscosity == 0 ||
+              face.gradient_weight.norm() == 0)
+            continue;
+          const auto neighbor =
+            face.subface_no == numbers::invalid_unsigned_int ?
+              cell->neighbor(face.face_no) :
+              cell->neighbor_child_on_subface(face.face_no, face.subface_no);
+          a.fe_neighbor_values.reinit(neighbor);
+          std::fill(a.neighbor_flux.begin(), a.neighbor_flux.end(), 0.);
+          for (unsigned int k = 0; k < a.n_q; ++k)
+            for (unsigned int j = 0; j < a.n_dofs; ++j)
+              a.neighbor_flux[j] += a.fe_neighbor_values[a.solid].divergence(j, k) *
+                                    a.fe_neighbor_values.JxW(k);
+          const double zeta_L = face.neighbor_bulk_viscosity / neighbor->measure();
+          for (unsigned int i = 0; i < a.n_dofs; ++i)
+            {
+              const double row = -zeta_L * (a.non_flux_part[i] * face.gradient_weight);
+              for (unsigned int j = 0; j < a.n_dofs; ++j)
+                a.neighbor_matrix(i, j) = row * a.neighbor_flux[j];
+            }
+          cell->get_dof_indices(a.dof_indices);
+          neighbor->get_dof_indices(a.neighbor_dof_indices);
+          constraints.distribute_local_to_global(a.neighbor_matrix,
+                                                 a.dof_indices,
+                                                 a.neighbor_dof_indices,
+                                                 matrix);
+        }
+    }
+
+
+
+    /**
+     * Boundary part of the continuity: -q (phi u_s + (1-phi) u_f).n. It
+     * vanishes on walls (u.n = 0) and where p is set (q = 0 there), and
+     * carries the flux through prescribed-velocity boundaries. (Periodic
+     * faces are interior faces: no boundary term.)
+     */
+    template <int dim, typename Cell>
+    void
+    add_continuity_boundary_terms(CellAssembly<dim>                &a,
+                                  const Cell                       &cell,
+                                  const FlowCoefficientModel<dim> &model)
+    {
+      for (const unsigned int face_no : cell->face_indices())
+        if (cell->face(face_no)->at_boundary() && !cell->has_periodic_neighbor(face_no))
+          {
+            a.fe_face_values.reinit(cell, face_no);
+            model.boundary_solid_fraction(cell,
+                                          face_no,
+                                          a.fe_face_values.get_quadrature_points(),
+                                          a.face_phi);
+            for (unsigned int k = 0; k < a.face_quadrature.size(); ++k)
+              {
+                const Tensor<1, dim> &n   = a.fe_face_values.normal_vector(k);
+                const double          JxW = a.fe_face_values.JxW(k);
+                const double          phi = a.face_phi[k];
+                for (unsigned int i = 0; i < a.n_dofs; ++i)
+                  {
+                    const double q_i = a.fe_face_values[a.pressure].value(i, k);
+                    if (q_i == 0)
+                      continue;
+                    for (unsigned int j = 0; j < a.n_dofs; ++j)
+                      a.matrix(i, j) -=
+                        q_i *
+                        ((phi * a.fe_face_values[a.solid].value(j, k) +
+                          (1 - phi) * a.fe_face_values[a.fluid].value(j, k)) *
+                         n) *
+                        JxW;
+                  }
+              }
+          }
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  FlowSystem<dim>::assemble(const FlowCoefficientModel<dim> &model,
+                            const bool block_preconditioner)
+  {
+    matrix = 0;
+    rhs    = 0;
+    if (block_preconditioner)
+      {
+        if (preconditioner_matrix.m() != matrix.m())
+          preconditioner_matrix.reinit(matrix);
+        preconditioner_matrix = 0;
+      }
+
+    CellAssembly<dim> a(fe, FlowSystem<dim>::quadrature());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          a.fe_values.reinit(cell);
+          model.evaluate(cell, a.fe_values.get_quadrature_points(), a.c);
+          a.matrix = 0;
+          a.rhs    = 0;
+          std::fill(a.pressure_weight.begin(), a.pressure_weight.end(), 0.);
+          a.preconditioner = 0;
+
+          add_volume_terms(a, block_preconditioner, cell->diameter() / std::sqrt(double(dim)));
+          if (a.c.contact)
+            {
+              Assert(contact_pressure_coupling,
+                     ExcMessage("use_contact_pressure() was not called"));
+              add_own_contact_terms(a, cell);
+              add_neighbour_contact_terms(a, cell, constraints, matrix);
+            }
+          add_continuity_boundary_terms(a, cell, model);
+
+          cell->get_dof_indices(a.dof_indices);
+          constraints.distribute_local_to_global(a.matrix, a.rhs, a.dof_indices, matrix, rhs);
+          if (block_preconditioner)
+            constraints.distribute_local_to_global(a.preconditioner,
+                                                   a.dof_indices,
+                                                   preconditioner_matrix);
+        }
+    if (block_preconditioner)
+      preconditioner_matrix.compress(VectorOperation::add);
+    matrix.compress(VectorOperation::add);
+    rhs.compress(VectorOperation::add);
+  }
+
+  template void
+  FlowSystem<2>::assemble(const FlowCoefficientModel<2> &, const bool);
+} // namespace dilatant
