@@ -58,6 +58,22 @@ namespace
       std::cout << "  (" << cell->center() << "): " << cell_value(field, cell) << '\n';
   }
 
+  /** A Q2 flow-like field (two components) and the transport on a mesh. */
+  struct Discretisation
+  {
+    explicit Discretisation(const parallel::distributed::Triangulation<2> &triangulation)
+      : fe(FE_Q<2>(2), 2)
+      , flow_dofs(triangulation)
+      , transport(triangulation)
+    {
+      flow_dofs.distribute_dofs(fe);
+      transport.setup_dofs();
+    }
+    const FESystem<2>  fe;
+    DoFHandler<2>      flow_dofs;
+    TransportSystem<2> transport;
+  };
+
   double
   left_column_phi(const Point<2> &x)
   {
@@ -84,12 +100,9 @@ main(int argc, char **argv)
       if (cell->center()[0] > 1)
         cell->set_refine_flag();
     triangulation.execute_coarsening_and_refinement();
-
-    const FESystem<2> fe(FE_Q<2>(2), 2);
-    DoFHandler<2>     flow_dofs(triangulation);
-    flow_dofs.distribute_dofs(fe);
-    TransportSystem<2> transport(triangulation);
-    transport.setup_dofs();
+    Discretisation      d(triangulation);
+    const auto         &flow_dofs = d.flow_dofs;
+    TransportSystem<2> &transport = d.transport;
 
     // To the right at 0.1 m/s for 1 s: the coarse cell (0.6) loses
     // 0.1 x 1 x 0.6 = 0.06 through x = 1, half to each finer cell beside
@@ -153,11 +166,9 @@ main(int argc, char **argv)
             cell->set_refine_flag();
         triangulation.execute_coarsening_and_refinement();
       }
-    const FESystem<2> fe(FE_Q<2>(2), 2);
-    DoFHandler<2>     flow_dofs(triangulation);
-    flow_dofs.distribute_dofs(fe);
-    TransportSystem<2> transport(triangulation);
-    transport.setup_dofs();
+    Discretisation      d(triangulation);
+    const auto         &flow_dofs = d.flow_dofs;
+    TransportSystem<2> &transport = d.transport;
     const FunctionFromFunctionObjects<2> stream_velocity(
       {[](const Point<2> &p) {
          const double x = p[0], y = p[1], a = x * (2 - x), b = y * (1 - y);
