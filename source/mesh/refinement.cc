@@ -46,6 +46,24 @@ namespace dilatant
                         Patterns::Integer(0, 12),
                         "Mesh adaptation refines no cell beyond this level "
                         "(0: a coarse cell). Units: none.");
+      prm.declare_entry("Maximum number of cells",
+                        "0",
+                        Patterns::Integer(0),
+                        "Mesh adaptation refines fewer cells where the mesh "
+                        "would grow beyond this many (0: no limit). Units: none.");
+      prm.declare_entry("Refinement buffer",
+                        "0",
+                        Patterns::Integer(0, 4),
+                        "Mesh adaptation also refines this many layers of face "
+                        "neighbours around each cell it refines, so that what "
+                        "moves between adaptations stays on fine cells. Units: "
+                        "none.");
+      prm.declare_entry("Initial adaptive refinement",
+                        "0",
+                        Patterns::Integer(0, 12),
+                        "Before the run, adapt the mesh this many times by the "
+                        "'Refinement criteria' of the initial state, which is "
+                        "then set anew on each new mesh. Units: none.");
       prm.declare_entry("Refinement fraction",
                         "0.3",
                         Patterns::Double(0., 1.),
@@ -93,6 +111,9 @@ namespace dilatant
                                                      false);
     adaptation_interval = prm.get_integer("Time steps between mesh adaptation");
     maximum_level       = prm.get_integer("Maximum refinement level");
+    maximum_cells       = prm.get_integer("Maximum number of cells");
+    buffer_layers       = prm.get_integer("Refinement buffer");
+    initial_adaptations = prm.get_integer("Initial adaptive refinement");
     refinement_fraction = prm.get_double("Refinement fraction");
     coarsening_fraction = prm.get_double("Coarsening fraction");
     criteria            = Utilities::split_string_list(prm.get("Refinement criteria"));
@@ -105,11 +126,11 @@ namespace dilatant
                     std::to_string(criteria.size()) + "), or none");
     if (criteria_weights.empty())
       criteria_weights.assign(criteria.size(), 1.);
-    require_entry(adaptation_interval == 0 || !criteria.empty(),
+    require_entry((adaptation_interval == 0 && initial_adaptations == 0) || !criteria.empty(),
                   "Mesh refinement/Refinement criteria",
                   prm.get("Refinement criteria"),
                   "name at least one criterion when 'Time steps between mesh "
-                  "adaptation' is above 0");
+                  "adaptation' or 'Initial adaptive refinement' is above 0");
     require_entry(refinement_fraction + coarsening_fraction <= 1,
                   "Mesh refinement/Coarsening fraction",
                   prm.get("Coarsening fraction"),

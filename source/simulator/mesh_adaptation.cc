@@ -10,6 +10,8 @@
 #include <deal.II/numerics/error_estimator.h>
 
 #include <cmath>
+#include <iomanip>
+#include <limits>
 
 namespace dilatant
 {
@@ -119,7 +121,37 @@ namespace dilatant
       triangulation,
       refinement_indicators(),
       mesh_refinement.refinement_fraction,
-      mesh_refinement.coarsening_fraction);
+      mesh_refinement.coarsening_fraction,
+      mesh_refinement.maximum_cells > 0 ? types::global_cell_index(mesh_refinement.maximum_cells) :
+                                          std::numeric_limits<types::global_cell_index>::max());
+    // The buffer: the face neighbours of cells to be refined are refined
+    // too, layer by layer; the flags go through a ghosted cell field so
+    // that a neighbour on another rank sees them.
+    for (unsigned int layer = 0; layer < mesh_refinement.buffer_layers; ++layer)
+      {
+        const auto &cell_dofs = transport_system.get_dof_handler();
+        TrilinosWrappers::MPI::Vector flagged(cell_dofs.locally_owned_dofs(), comm);
+        for (const auto &cell : cell_dofs.active_cell_iterators())
+          if (cell->is_locally_owned() && cell->refine_flag_set())
+            flagged[cell_dof(cell)] = 1;
+        flagged.compress(VectorOperation::insert);
+        TrilinosWrappers::MPI::Vector seen = transport_system.make_field(0);
+        seen                               = flagged;
+        for (const auto &cell : cell_dofs.active_cell_iterators())
+          if (cell->is_locally_owned() && !cell->refine_flag_set())
+            for (const unsigned int f : cell->face_indices())
+              {
+                const auto across = cell_across(cell, f);
+                if (across.state() != IteratorState::valid || across->has_children())
+                  continue; // finer neighbours are refined already
+                if (cell_value(seen, across) > 0)
+                  {
+                    cell->clear_coarsen_flag();
+                    cell->set_refine_flag();
+                    break;
+                  }
+              }
+      }
     // Levels between the minimum-level function and the maximum level.
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -178,8 +210,9 @@ namespace dilatant
     adaptation_volume_change = (transport_system.solid_volume() - volume_before) / volume_before;
     log << "      mesh adapted: " << cells_before << " -> "
         << triangulation.n_global_active_cells() << " cells, smallest "
-        << smallest_cell << " m; solid volume changed by "
-        << adaptation_volume_change << " (relative)" << std::endl;
+        << smallest_cell << " m; solid volume changed by " << std::scientific
+        << std::setprecision(2) << adaptation_volume_change << " (relative)"
+        << std::defaultfloat << std::setprecision(6) << std::endl;
   }
 
   template class Simulator<2>;

@@ -74,6 +74,15 @@ namespace dilatant
     if (packing_surface.sharp_transport)
       transport_system.set_sharp_surface(two_phase_flow.gravity_vector(),
                                          packing_surface.outflow_onset_fill);
+    set_initial_state();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::set_initial_state()
+  {
     transport_system.set_solid_fraction([this](const BoundingBox<dim> &cell) {
       return initial_state.cell_solid_fraction(geometry, cell);
     });

@@ -160,6 +160,13 @@ namespace dilatant
     wall_clock.restart();
     write_run_files();
     setup_mesh_and_fields();
+    for (unsigned int k = 0; k < mesh_refinement.initial_adaptations; ++k)
+      {
+        // The indicators of the initial state; the state itself is set
+        // anew on the new mesh rather than carried to it.
+        adapt_mesh(gate.start_time());
+        set_initial_state();
+      }
     print_mesh_summary();
 
     double       time = gate.start_time();

@@ -50,6 +50,12 @@ namespace dilatant
     /** Mesh adaptation during the run (0: never). */
     unsigned int adaptation_interval = 0;
     unsigned int maximum_level       = 12;
+    /** Cell budget of adaptation (0: none). */
+    unsigned int maximum_cells = 0;
+    /** Layers of face neighbours refined with each refined cell. */
+    unsigned int buffer_layers = 0;
+    /** Adaptations of the initial state before the run. */
+    unsigned int initial_adaptations = 0;
     double       refinement_fraction = 0.3;
     double       coarsening_fraction = 0.05;
     /** The indicators, each with its weight; merged by max (else sum). */

@@ -81,6 +81,10 @@ namespace dilatant
     write_run_files();
     void
     setup_mesh_and_fields();
+    /** phi of the initial state on the current mesh, phi_pl and p_ss at
+     *  their initial values. */
+    void
+    set_initial_state();
     void
     print_mesh_summary();
     /** The step-size limits the scene needs. */
