@@ -1,0 +1,127 @@
+#!/usr/bin/python3
+"""A refinement study of a scene: runs it at a list of mesh settings and
+writes one table (cells, flow DoFs, steps, wall time, and the relative L2
+difference of every probe series against a reference run) and a figure of
+that difference against wall time.
+
+    benchmarks/refinement_study/study.py SCENE OUT_DIR REFERENCE VARIANT...
+        [--exe build/dilatant] [--end-time T]
+
+Each VARIANT is NAME or NAME:ENTRY=VALUE;ENTRY=VALUE..., entries written
+"Subsection/Entry" as in the .prm; NAME alone runs the scene as it is.
+REFERENCE names the variant the others are compared with (usually the
+finest). Runs are kept in OUT_DIR/NAME and reused when they reached the end
+time with the same entries (dilatant_tools.variants.run_cached); the table
+goes to OUT_DIR/study.md and the figure to OUT_DIR/study.png. The probe
+series are compared at the reference's output of every step, each run's
+series interpolated linearly in time. The wall time is the run's own
+('Report wall time' is switched on); runs go one after another, in the
+current directory (run from the repository root when the scene includes
+files relative to it). doc/studies/ holds the studies made with it.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from dilatant_tools.parameters import read_entries  # noqa: E402
+from dilatant_tools.statistics import read_csv  # noqa: E402
+from dilatant_tools.variants import run_cached  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def parse_variant(text):
+    """'NAME:A/B=1;C=2' -> (NAME, {"A/B": "1", "C": "2"})."""
+    name, _, rest = text.partition(":")
+    entries = {}
+    for item in filter(None, (part.strip() for part in rest.split(";"))):
+        key, _, value = item.partition("=")
+        entries[key.strip()] = value.strip()
+    return name, entries
+
+
+def probe_columns(statistics):
+    return [name for name in statistics if name.startswith(("Pore pressure at", "Solid velocity"))]
+
+
+def relative_l2(t_ref, ref, t, values):
+    """|run - reference| / |reference| over the reference's times."""
+    inside = t_ref <= t[-1] * (1 + 1e-12)
+    run = np.interp(t_ref[inside], t, values)
+    norm = np.linalg.norm(ref[inside])
+    return np.linalg.norm(run - ref[inside]) / norm if norm > 0 else np.nan
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("scene")
+    parser.add_argument("out_dir")
+    parser.add_argument("reference")
+    parser.add_argument("variants", nargs="+")
+    parser.add_argument("--exe", default=os.path.join(ROOT, "build", "dilatant"))
+    parser.add_argument("--end-time", type=float)
+    args = parser.parse_args()
+
+    scene = os.path.abspath(args.scene)
+    end_time = args.end_time or float(read_entries(scene)["Time stepping/End time"])
+    variants = [parse_variant(v) for v in args.variants]
+    names = [name for name, _ in variants]
+    if args.reference not in names:
+        sys.exit("the reference %s is not one of the variants %s" % (args.reference, names))
+    os.makedirs(args.out_dir, exist_ok=True)
+
+    runs = {}
+    for name, entries in variants:
+        directory = os.path.abspath(os.path.join(args.out_dir, name))
+        run_cached(args.exe, scene, directory,
+                   {"Report wall time": "true", "Time stepping/End time": "%g" % end_time, **entries},
+                   end_time)
+        runs[name] = read_csv(os.path.join(directory, "statistics.csv"))
+
+    reference = runs[args.reference]
+    t_ref = reference["Time (s)"]
+    probes = probe_columns(reference)
+    rows = []
+    for name in names:
+        s = runs[name]
+        errors = [relative_l2(t_ref, reference[p], s["Time (s)"], s[p]) for p in probes]
+        rows.append((name, int(s["Number of mesh cells"][-1]),
+                     int(s["Number of flow degrees of freedom"][-1]), len(s["Time (s)"]) - 1,
+                     s["Wall time since the start (s)"][-1], errors))
+
+    with open(os.path.join(args.out_dir, "study.md"), "w") as f:
+        f.write("Scene `%s` to t = %g s; relative L2 difference of each probe series "
+                "from `%s`.\n\n" % (os.path.relpath(scene, ROOT), end_time, args.reference))
+        f.write("| run | cells (end) | flow DoFs (end) | steps | wall time (s) | "
+                + " | ".join(probes) + " |\n")
+        f.write("|---|---|---|---|---|" + "---|" * len(probes) + "\n")
+        for name, cells, dofs, steps, wall, errors in rows:
+            f.write("| %s | %d | %d | %d | %.1f | %s |\n" % (
+                name, cells, dofs, steps, wall, " | ".join("%.2e" % e for e in errors)))
+    print(open(os.path.join(args.out_dir, "study.md")).read())
+
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for k, probe in enumerate(probes):
+        points = [(wall, errors[k], name) for name, _, _, _, wall, errors in rows
+                  if name != args.reference]
+        ax.plot([p[0] for p in points], [p[1] for p in points], "o-", label=probe)
+        for wall, error, name in points:
+            ax.annotate(name, (wall, error), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time (s)")
+    ax.set_ylabel("relative L2 difference from %s" % args.reference)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out_dir, "study.png"), dpi=120)
+    print("wrote " + os.path.join(args.out_dir, "study.png"))
+
+
+if __name__ == "__main__":
+    main()
