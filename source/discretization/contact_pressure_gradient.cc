@@ -229,19 +229,16 @@ namespace dilatant
     for (const unsigned int f : phi_cell->face_indices())
       if (!phi_cell->at_boundary(f))
         {
-          const auto         neighbor = phi_cell->neighbor(f);
-          const unsigned int n = neighbor->has_children() ? phi_cell->face(f)->n_children() : 1;
-          for (unsigned int sf = 0; sf < n; ++sf)
+          const auto across = cells_across(phi_cell, f);
+          for (unsigned int sf = 0; sf < across.size(); ++sf)
             {
               typename FlowCoefficients<dim>::ContactNeighbour part;
               part.face_no = f;
-              if (neighbor->has_children())
+              if (across.size() > 1)
                 part.subface_no = sf;
               c.contact_neighbours.push_back(part);
-              neighbours.push_back(neighbor->has_children() ?
-                                     phi_cell->neighbor_child_on_subface(f, sf) :
-                                     neighbor);
-              share_of_face.push_back(1. / n);
+              neighbours.push_back(across[sf]);
+              share_of_face.push_back(1. / across.size());
             }
         }
     const unsigned int          n_parts = neighbours.size();
@@ -344,19 +341,11 @@ namespace dilatant
     const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
     const unsigned int                                    f) const
   {
-    const auto across = cell_across(phi_cell, f);
-    if (across.state() != IteratorState::valid)
-      return 0;
-    if (!across->has_children())
-      return inputs.packing(across).phi;
-    AssertThrow(!phi_cell->at_boundary(f),
-                ExcMessage("The contact pressure across a periodic boundary needs "
-                           "cells of one size on its two sides."));
-    const unsigned int n   = phi_cell->face(f)->n_children();
-    double             sum = 0;
-    for (unsigned int sf = 0; sf < n; ++sf)
-      sum += inputs.packing(phi_cell->neighbor_child_on_subface(f, sf)).phi;
-    return sum / n;
+    const auto across = cells_across(phi_cell, f);
+    double     sum    = 0;
+    for (const auto &neighbour : across)
+      sum += inputs.packing(neighbour).phi;
+    return across.empty() ? 0. : sum / across.size();
   }
 
   template class ContactPressureGradient<2>;

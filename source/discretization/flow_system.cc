@@ -1,3 +1,4 @@
+#include <dilatant/discretization/cell_neighbours.h>
 #include <dilatant/discretization/flow_system.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -92,12 +93,9 @@ namespace dilatant
               for (const unsigned int f : cell->face_indices())
                 if (!cell->at_boundary(f))
                   {
-                    const auto neighbor = cell->neighbor(f);
-                    const unsigned int n = neighbor->has_children() ? cell->face(f)->n_children() : 1;
-                    for (unsigned int sf = 0; sf < n; ++sf)
+                    for (const auto &neighbour : cells_across(cell, f))
                       {
-                        (neighbor->has_children() ? cell->neighbor_child_on_subface(f, sf) : neighbor)
-                          ->get_dof_indices(other);
+                        neighbour->get_dof_indices(other);
                         constraints.add_entries_local_to_global(own, other, sparsity, false);
                       }
                   }

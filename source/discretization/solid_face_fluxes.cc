@@ -1,3 +1,4 @@
+#include <dilatant/discretization/cell_neighbours.h>
 #include <dilatant/discretization/dof_cell.h>
 #include <dilatant/discretization/solid_face_fluxes.h>
 
@@ -7,6 +8,26 @@ namespace dilatant
 {
   using namespace dealii;
 
+  namespace
+  {
+    /** int u_s . n over the face (or subface) @p values is set to. */
+    template <int dim>
+    double
+    solid_flux(const FEFaceValuesBase<dim>       &values,
+               const TrilinosWrappers::MPI::Vector &flow,
+               std::vector<Tensor<1, dim>>         &u_s)
+    {
+      const FEValuesExtractors::Vector solid(0);
+      values[solid].get_function_values(flow, u_s);
+      double flux = 0;
+      for (unsigned int q = 0; q < u_s.size(); ++q)
+        flux += (u_s[q] * values.normal_vector(q)) * values.JxW(q);
+      return flux;
+    }
+  } // namespace
+
+
+
   template <int dim>
   void
   cell_solid_face_fluxes(FEFaceValues<dim>                                   &face_values,
@@ -14,15 +35,12 @@ namespace dilatant
                          const TrilinosWrappers::MPI::Vector                  &flow,
                          std::vector<double>                                  &fluxes)
   {
-    const FEValuesExtractors::Vector solid(0);
-    std::vector<Tensor<1, dim>>      u_s(face_values.n_quadrature_points);
+    std::vector<Tensor<1, dim>> u_s(face_values.n_quadrature_points);
     fluxes.assign(flow_cell->n_faces(), 0.);
     for (const unsigned int f : flow_cell->face_indices())
       {
         face_values.reinit(flow_cell, f);
-        face_values[solid].get_function_values(flow, u_s);
-        for (unsigned int q = 0; q < u_s.size(); ++q)
-          fluxes[f] += (u_s[q] * face_values.normal_vector(q)) * face_values.JxW(q);
+        fluxes[f] = solid_flux(face_values, flow, u_s);
       }
   }
 
@@ -40,9 +58,8 @@ namespace dilatant
     const UpdateFlags     flags = update_values | update_normal_vectors | update_JxW_values;
     FEFaceValues<dim>     face_values(flow_dofs.get_fe(), face_quadrature, flags);
     FESubfaceValues<dim>  subface_values(flow_dofs.get_fe(), face_quadrature, flags);
-    const FEValuesExtractors::Vector solid(0);
-    std::vector<Tensor<1, dim>>      u_s(face_quadrature.size());
-    std::vector<double>              fluxes;
+    std::vector<Tensor<1, dim>> u_s(face_quadrature.size());
+    std::vector<double>         fluxes;
     for (const auto &cell : cell_dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -52,21 +69,16 @@ namespace dilatant
           std::copy(fluxes.begin(), fluxes.end(), values.begin() + first);
           for (const unsigned int f : cell->face_indices())
             {
-              if (cell->has_periodic_neighbor(f))
-                AssertThrow(!cell->periodic_neighbor(f)->has_children(),
-                            ExcMessage("The transport across a periodic boundary "
-                                       "needs cells of one size on its two sides."));
-              if (cell->at_boundary(f) || !cell->neighbor(f)->has_children())
+              // A face that meets finer cells: a flux per subface.
+              const unsigned int n = cells_across(cell, f).size();
+              if (n < 2)
                 continue;
-              const unsigned int n = cell->face(f)->n_children();
               n_subfaces[first + f] = n;
               for (unsigned int sf = 0; sf < n; ++sf)
                 {
                   subface_values.reinit(flow_cell, f, sf);
-                  subface_values[solid].get_function_values(flow, u_s);
-                  double &flux = sub_values[(first + f) * subfaces_per_face + sf];
-                  for (unsigned int q = 0; q < u_s.size(); ++q)
-                    flux += (u_s[q] * subface_values.normal_vector(q)) * subface_values.JxW(q);
+                  sub_values[(first + f) * subfaces_per_face + sf] =
+                    solid_flux(subface_values, flow, u_s);
                 }
             }
         }

@@ -10,7 +10,7 @@ namespace dilatant
 
   namespace
   {
-    /** The deepest level a minimum-level function may ask for. */
+    /** The deepest level any refinement entry may ask for. */
     constexpr unsigned int deepest_level = 12;
   }
 
@@ -21,7 +21,7 @@ namespace dilatant
     {
       prm.declare_entry("Initial global refinement",
                         "2",
-                        Patterns::Integer(0, 12),
+                        Patterns::Integer(0, deepest_level),
                         "Number of times every coarse cell is split in four "
                         "before the run: the cell size is the coarse cell "
                         "size / 2^n. Units: none.");
@@ -42,8 +42,8 @@ namespace dilatant
                         "the 'Refinement criteria' (0: never; the mesh stays "
                         "as the initial refinement made it). Units: none.");
       prm.declare_entry("Maximum refinement level",
-                        "12",
-                        Patterns::Integer(0, 12),
+                        std::to_string(deepest_level),
+                        Patterns::Integer(0, deepest_level),
                         "Mesh adaptation refines no cell beyond this level "
                         "(0: a coarse cell). Units: none.");
       prm.declare_entry("Maximum number of cells",
@@ -60,7 +60,7 @@ namespace dilatant
                         "none.");
       prm.declare_entry("Initial adaptive refinement",
                         "0",
-                        Patterns::Integer(0, 12),
+                        Patterns::Integer(0, deepest_level),
                         "Before the run, adapt the mesh this many times by the "
                         "'Refinement criteria' of the initial state, which is "
                         "then set anew on each new mesh. Units: none.");
@@ -104,11 +104,12 @@ namespace dilatant
   {
     prm.enter_subsection("Mesh refinement");
     initial_global_refinement = prm.get_integer("Initial global refinement");
-    minimum_level_expression  = prm.get("Minimum refinement level");
-    minimum_level_function    = parse_function_entry<2>("Mesh refinement/Minimum refinement level",
-                                                     minimum_level_expression,
+    const std::string minimum_level = prm.get("Minimum refinement level");
+    minimum_level_function = parse_function_entry<2>("Mesh refinement/Minimum refinement level",
+                                                     minimum_level,
                                                      1,
                                                      false);
+    minimum_level_function_is_set = minimum_level != "0";
     adaptation_interval = prm.get_integer("Time steps between mesh adaptation");
     maximum_level       = prm.get_integer("Maximum refinement level");
     maximum_cells       = prm.get_integer("Maximum number of cells");

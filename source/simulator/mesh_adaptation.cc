@@ -6,6 +6,7 @@
 #include <deal.II/distributed/grid_refinement.h>
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/fe/component_mask.h>
+#include <deal.II/fe/fe_values_extractors.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/error_estimator.h>
 
@@ -34,17 +35,8 @@ namespace dilatant
             const double own     = cell_value(phi, cell);
             double       largest = 0;
             for (const unsigned int f : cell->face_indices())
-              {
-                const auto across = cell_across(cell, f);
-                if (across.state() != IteratorState::valid)
-                  continue;
-                if (!across->has_children())
-                  largest = std::max(largest, std::abs(cell_value(phi, across) - own));
-                else
-                  for (unsigned int sf = 0; sf < cell->face(f)->n_children(); ++sf)
-                    largest = std::max(
-                      largest, std::abs(cell_value(phi, cell->neighbor_child_on_subface(f, sf)) - own));
-              }
+              for (const auto &neighbour : cells_across(cell, f))
+                largest = std::max(largest, std::abs(cell_value(phi, neighbour) - own));
             indicator[cell->active_cell_index()] = largest;
           }
       return indicator;
@@ -80,13 +72,10 @@ namespace dilatant
     const DoFHandler<dim>        &flow_dofs = flow_system.get_dof_handler();
     TrilinosWrappers::MPI::Vector ghosted   = flow_system.make_ghosted_vector();
     ghosted                                 = flow_solution;
-    const unsigned int n_components         = 2 * dim + 1;
-    const auto         components           = [&](const unsigned int first, const unsigned int n) {
-      std::vector<bool> selected(n_components, false);
-      for (unsigned int c = first; c < first + n; ++c)
-        selected[c] = true;
-      return ComponentMask(selected);
-    };
+    const ComponentMask solid_velocity =
+      flow_dofs.get_fe().component_mask(FEValuesExtractors::Vector(0));
+    const ComponentMask pore_pressure =
+      flow_dofs.get_fe().component_mask(FEValuesExtractors::Scalar(2 * dim));
 
     Vector<float> merged(triangulation.n_active_cells());
     for (unsigned int k = 0; k < mesh_refinement.criteria.size(); ++k)
@@ -94,8 +83,8 @@ namespace dilatant
         const std::string &criterion = mesh_refinement.criteria[k];
         Vector<float>      indicator =
           criterion == "packing surface" ? packing_surface_indicator(transport_system) :
-          criterion == "solid velocity"  ? kelly_indicator(flow_dofs, ghosted, components(0, dim)) :
-                                           kelly_indicator(flow_dofs, ghosted, components(2 * dim, 1));
+          criterion == "solid velocity"  ? kelly_indicator(flow_dofs, ghosted, solid_velocity) :
+                                           kelly_indicator(flow_dofs, ghosted, pore_pressure);
         // Normalised by the largest value over all ranks (ASPECT's merge).
         const double largest = Utilities::MPI::max(double(indicator.linfty_norm()), comm);
         if (largest > 0)
@@ -140,17 +129,12 @@ namespace dilatant
         for (const auto &cell : cell_dofs.active_cell_iterators())
           if (cell->is_locally_owned() && !cell->refine_flag_set())
             for (const unsigned int f : cell->face_indices())
-              {
-                const auto across = cell_across(cell, f);
-                if (across.state() != IteratorState::valid || across->has_children())
-                  continue; // finer neighbours are refined already
-                if (cell_value(seen, across) > 0)
+              for (const auto &neighbour : cells_across(cell, f))
+                if (cell_value(seen, neighbour) > 0)
                   {
                     cell->clear_coarsen_flag();
                     cell->set_refine_flag();
-                    break;
                   }
-              }
       }
     // Levels between the minimum-level function and the maximum level.
     for (const auto &cell : triangulation.active_cell_iterators())

@@ -1,10 +1,12 @@
 #ifndef dilatant_discretization_cell_neighbours_h
 #define dilatant_discretization_cell_neighbours_h
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/grid/tria_iterator_base.h>
 
 #include <array>
+#include <vector>
 
 namespace dilatant
 {
@@ -21,6 +23,31 @@ namespace dilatant
     if (cell->has_periodic_neighbor(f))
       return cell->periodic_neighbor(f);
     return Iterator();
+  }
+
+  /**
+   * The active cells across face @p f of the active @p cell: none on the
+   * domain boundary, the neighbour (across a periodic boundary too), or,
+   * where the face meets finer cells, those cells in the order of its
+   * subfaces (neighbor_child_on_subface). Across a periodic boundary the
+   * cells must have one size (refused otherwise).
+   */
+  template <typename Iterator>
+  std::vector<Iterator>
+  cells_across(const Iterator &cell, const unsigned int f)
+  {
+    const Iterator across = cell_across(cell, f);
+    if (across.state() != dealii::IteratorState::valid)
+      return {};
+    if (!across->has_children())
+      return {across};
+    AssertThrow(!cell->at_boundary(f),
+                dealii::ExcMessage("Across a periodic boundary the cells must have one "
+                                   "size on its two sides."));
+    std::vector<Iterator> finer;
+    for (unsigned int sf = 0; sf < cell->face(f)->n_children(); ++sf)
+      finer.push_back(cell->neighbor_child_on_subface(f, sf));
+    return finer;
   }
 
   /**
