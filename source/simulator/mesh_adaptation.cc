@@ -99,20 +99,23 @@ namespace dilatant
 
 
   template <int dim>
-  void
-  Simulator<dim>::adapt_mesh(const double time)
+  bool
+  Simulator<dim>::flag_cells_for_adaptation()
   {
-    TimerOutput::Scope scope(timer, "mesh adaptation");
-    const double       volume_before = transport_system.solid_volume();
-    const unsigned int cells_before  = triangulation.n_global_active_cells();
-
+    const Vector<float> indicators = refinement_indicators();
     parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
       triangulation,
-      refinement_indicators(),
+      indicators,
       mesh_refinement.refinement_fraction,
       mesh_refinement.coarsening_fraction,
       mesh_refinement.maximum_cells > 0 ? types::global_cell_index(mesh_refinement.maximum_cells) :
                                           std::numeric_limits<types::global_cell_index>::max());
+    // Where the refined share of the cells reaches into cells without any
+    // indicator (clear fluid around a small column), the threshold is 0 and
+    // deal.II flags every cell at it: nothing there to resolve.
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned() && indicators[cell->active_cell_index()] <= 0)
+        cell->clear_refine_flag();
     // The buffer: the face neighbours of cells to be refined are refined
     // too, layer by layer; the flags go through a ghosted cell field so
     // that a neighbour on another rank sees them.
@@ -150,13 +153,38 @@ namespace dilatant
             cell->set_refine_flag();
         }
 
+    triangulation.prepare_coarsening_and_refinement();
+    bool flagged = false;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned() && (cell->refine_flag_set() || cell->coarsen_flag_set()))
+        flagged = true;
+    return Utilities::MPI::logical_or(flagged, comm);
+  }
+
+
+
+  template <int dim>
+  bool
+  Simulator<dim>::adapt_mesh(const double time)
+  {
+    TimerOutput::Scope scope(timer, "mesh adaptation");
+    const double       volume_before = transport_system.solid_volume();
+    const unsigned int cells_before  = triangulation.n_global_active_cells();
+    if (!flag_cells_for_adaptation())
+      {
+        // The same mesh: the solutions, the factorisation and BDF stay.
+        adaptation_volume_change = 0;
+        log << "      mesh adaptation: no cell to refine or coarsen, " << cells_before
+            << " cells kept" << std::endl;
+        return false;
+      }
+
     // The flow solutions (ghosted, as SolutionTransfer reads them) and the
     // cell fields that exist in this scene.
     TrilinosWrappers::MPI::Vector solution = flow_system.make_ghosted_vector();
     solution                                = flow_solution;
     parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector> flow_transfer(
       flow_system.get_dof_handler());
-    triangulation.prepare_coarsening_and_refinement();
     flow_transfer.prepare_for_coarsening_and_refinement({&solution, &flow_old, &flow_older});
     std::vector<TrilinosWrappers::MPI::Vector *> cell_fields;
     for (auto *field : {&granular.phi_pl, &granular.p_ss})
@@ -197,6 +225,7 @@ namespace dilatant
         << smallest_cell << " m; solid volume changed by " << std::scientific
         << std::setprecision(2) << adaptation_volume_change << " (relative)"
         << std::defaultfloat << std::setprecision(6) << std::endl;
+    return true;
   }
 
   template class Simulator<2>;

@@ -205,11 +205,8 @@ namespace dilatant
         record_step(step, time, step_size, flow);
         bdf_restart = false;
         if (mesh_refinement.adapt_after(step) && !time_step_control.finished(time))
-          {
-            adapt_mesh(time);
-            // BDF restarts with one BDF1 step on the new mesh.
-            bdf_restart = true;
-          }
+          // BDF restarts with one BDF1 step on a new mesh.
+          bdf_restart = adapt_mesh(time);
       }
     write_solid_fraction_rows(output_directory + "/solid_fraction_rows.txt", time);
     log << "Run finished at t = " << time << " s after " << step << " steps; output in '"

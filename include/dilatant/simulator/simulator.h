@@ -154,10 +154,14 @@ namespace dilatant
      *  refinement/Refinement criteria' (0 on cells not owned here). */
     dealii::Vector<float>
     refinement_indicators() const;
+    /** Flag cells by the indicators, the buffer and the levels, and
+     *  prepare the flags; whether any cell on any rank is to change. */
+    bool
+    flag_cells_for_adaptation();
     /** Refine and coarsen the mesh by the indicators, and carry the flow
      *  solutions, phi, phi_pl and p_ss to it; at @p time (for the
-     *  constraints). */
-    void
+     *  constraints). Whether the mesh changed (if not, nothing else did). */
+    bool
     adapt_mesh(const double time);
 
     // helper_functions.cc
