@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """A refinement study of a scene: runs it at a list of mesh settings and
-writes one table (cells, flow DoFs, steps, wall time, and the relative L2
-difference of every probe series against a reference run) and a figure of
-that difference against wall time.
+writes one table (cells, flow DoFs, steps, wall time, the relative L2
+difference of every probe series against a reference run and, where the
+scene reports them, the largest relative difference of the deposit front
+and of the deposit profiles) and a figure of those differences against
+wall time.
 
     benchmarks/refinement_study/study.py SCENE OUT_DIR REFERENCE VARIANT...
         [--exe build/dilatant] [--end-time T]
@@ -14,7 +16,11 @@ finest). Runs are kept in OUT_DIR/NAME and reused when they reached the end
 time with the same entries (dilatant_tools.variants.run_cached); the table
 goes to OUT_DIR/study.md and the figure to OUT_DIR/study.png. The probe
 series are compared at the reference's output of every step, each run's
-series interpolated linearly in time. The wall time is the run's own
+series interpolated linearly in time. The front ('Deposit/Report front')
+is compared at the same times, as the largest |front - reference| /
+reference; each deposit profile ('Deposit/Profile times') as the relative L2
+difference of the heights at the reference's columns (the run's profile
+interpolated linearly in x), the largest over the profile times. The wall time is the run's own
 ('Report wall time' is switched on); runs go one after another, in the
 current directory (run from the repository root when the scene includes
 files relative to it). doc/studies/ holds the studies made with it.
@@ -58,6 +64,40 @@ def relative_l2(t_ref, ref, t, values):
     return np.linalg.norm(run - ref[inside]) / norm if norm > 0 else np.nan
 
 
+def front_difference(reference, run):
+    """Largest |front - reference front| / reference front over the
+    reference's times (the run's front interpolated in time)."""
+    if "Front position (m)" not in reference or "Front position (m)" not in run:
+        return np.nan
+    t_ref, t = reference["Time (s)"], run["Time (s)"]
+    inside = t_ref <= t[-1] * (1 + 1e-12)
+    front = np.interp(t_ref[inside], t, run["Front position (m)"])
+    return np.max(np.abs(front - reference["Front position (m)"][inside])
+                  / reference["Front position (m)"][inside])
+
+
+def profile_difference(reference_directory, directory):
+    """Largest relative L2 difference of the deposit heights over the
+    profile times both runs wrote (the run's heights interpolated at the
+    reference's columns)."""
+    files = [os.path.join(d, "deposit_profiles.csv") for d in (reference_directory, directory)]
+    if not all(os.path.exists(f) for f in files):
+        return np.nan
+    reference, run = (read_csv(f) for f in files)
+    largest = np.nan
+    for time in np.unique(reference["Time (s)"]):
+        ref = reference["Time (s)"] == time
+        own = np.abs(run["Time (s)"] - time) < 1e-9 * max(1., time)
+        if not own.any():
+            continue
+        heights = np.interp(reference["x (m)"][ref], run["x (m)"][own],
+                            run["Deposit height (m)"][own])
+        difference = (np.linalg.norm(heights - reference["Deposit height (m)"][ref])
+                      / np.linalg.norm(reference["Deposit height (m)"][ref]))
+        largest = difference if np.isnan(largest) else max(largest, difference)
+    return largest
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("scene")
@@ -87,27 +127,38 @@ def main():
     reference = runs[args.reference]
     t_ref = reference["Time (s)"]
     probes = probe_columns(reference)
+    measures = probes + ["front", "deposit profile"]
     rows = []
     for name in names:
         s = runs[name]
         errors = [relative_l2(t_ref, reference[p], s["Time (s)"], s[p]) for p in probes]
+        errors += [front_difference(reference, s),
+                   profile_difference(os.path.join(args.out_dir, args.reference),
+                                      os.path.join(args.out_dir, name))]
         rows.append((name, int(s["Number of mesh cells"][-1]),
                      int(s["Number of flow degrees of freedom"][-1]), len(s["Time (s)"]) - 1,
                      s["Wall time since the start (s)"][-1], errors))
 
+    # Measures the scene does not report are left out.
+    kept = [k for k in range(len(measures)) if not all(np.isnan(r[5][k]) for r in rows)]
+    measures = [measures[k] for k in kept]
+    rows = [r[:5] + ([r[5][k] for k in kept],) for r in rows]
     with open(os.path.join(args.out_dir, "study.md"), "w") as f:
         f.write("Scene `%s` to t = %g s; relative L2 difference of each probe series "
-                "from `%s`.\n\n" % (os.path.relpath(scene, ROOT), end_time, args.reference))
+                "from `%s` (front: largest relative difference; deposit profile: "
+                "largest relative L2 difference over the profile times).\n\n"
+                % (os.path.relpath(scene, ROOT), end_time, args.reference))
         f.write("| run | cells (end) | flow DoFs (end) | steps | wall time (s) | "
-                + " | ".join(probes) + " |\n")
-        f.write("|---|---|---|---|---|" + "---|" * len(probes) + "\n")
+                + " | ".join(measures) + " |\n")
+        f.write("|---|---|---|---|---|" + "---|" * len(measures) + "\n")
         for name, cells, dofs, steps, wall, errors in rows:
+            differences = ["–" if name == args.reference else "%.2e" % e for e in errors]
             f.write("| %s | %d | %d | %d | %.1f | %s |\n" % (
-                name, cells, dofs, steps, wall, " | ".join("%.2e" % e for e in errors)))
+                name, cells, dofs, steps, wall, " | ".join(differences)))
     print(open(os.path.join(args.out_dir, "study.md")).read())
 
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for k, probe in enumerate(probes):
+    for k, probe in enumerate(measures):
         points = [(wall, errors[k], name) for name, _, _, _, wall, errors in rows
                   if name != args.reference]
         ax.plot([p[0] for p in points], [p[1] for p in points], "o-", label=probe)

@@ -104,3 +104,14 @@ def front(x, y, phi, threshold, thickness):
         if height > thickness:
             result = max(result, xc + dx / 2)
     return result
+
+
+def cell_boxes(pvtu, name, points_per_cell=9):
+    """Every cell of one field output (all ranks' pieces) as (x0, y0, x1,
+    y1) from its 3 x 3 patch, and the named field at its centre."""
+    boxes, values = [], []
+    for mesh in pieces(pvtu):
+        patches = mesh.points[:, :2].reshape(-1, points_per_cell, 2)
+        boxes.append(np.hstack((patches.min(axis=1), patches.max(axis=1))))
+        values.append(mesh.point_data[name][points_per_cell // 2::points_per_cell])
+    return np.vstack(boxes), np.concatenate(values)

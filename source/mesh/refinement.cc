@@ -109,7 +109,6 @@ namespace dilatant
                                                      minimum_level,
                                                      1,
                                                      false);
-    minimum_level_function_is_set = minimum_level != "0";
     adaptation_interval = prm.get_integer("Time steps between mesh adaptation");
     maximum_level       = prm.get_integer("Maximum refinement level");
     maximum_cells       = prm.get_integer("Maximum number of cells");

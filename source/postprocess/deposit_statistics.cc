@@ -6,7 +6,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
-#include <boost/serialization/map.hpp>
 #include <boost/serialization/vector.hpp>
 
 #include <algorithm>
@@ -35,7 +34,9 @@ namespace dilatant
                       "crossing of the phi = 'Solid fraction threshold' "
                       "isoline, phi interpolated linearly between the cell "
                       "centres. Needs 'Two-phase flow/Transport solid "
-                      "fraction'; uniform meshes.");
+                      "fraction'. Where the mesh is refined locally, the "
+                      "columns are those of the finest cells, and a coarser "
+                      "cell counts in each column it spans.");
     prm.declare_entry("Solid fraction threshold",
                       "0.25",
                       Double(0., 1.),
@@ -109,37 +110,45 @@ namespace dilatant
   {
     const auto &phi  = transport.solid_fraction();
     const auto &dofs = transport.get_dof_handler();
-    AssertThrow(!dofs.get_triangulation().has_hanging_nodes(),
-                dealii::ExcMessage("The 'Deposit' measures need a mesh of columns of "
-                                   "cells of one width: leave 'Mesh refinement/Minimum "
-                                   "refinement level' at 0."));
-    // The cells of each column, keyed by the column's right edge in units of
-    // 1e-9 m so that the cells of one column share it exactly: the left
-    // edge, then (bottom, top, phi) of each cell.
-    std::map<long long, std::vector<double>> local;
+    // Every cell as (left, right, bottom, top, phi), from all ranks.
+    std::vector<double> local;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           const auto [lower, upper] = cell->bounding_box().get_boundary_points();
-          auto &entries             = local[std::llround(upper[0] * 1e9)];
-          entries.insert(entries.end(),
-                         {lower[0], lower[dim - 1], upper[dim - 1], cell_value(phi, cell)});
+          local.insert(local.end(),
+                       {lower[0], upper[0], lower[dim - 1], upper[dim - 1], cell_value(phi, cell)});
         }
-    std::map<long long, std::vector<std::array<double, 3>>> cells;
-    std::map<long long, double>                             left_edge;
-    for (const auto &part : dealii::Utilities::MPI::all_gather(dofs.get_communicator(), local))
-      for (const auto &[edge, entries] : part)
-        for (std::size_t i = 0; i < entries.size(); i += 4)
-          {
-            left_edge[edge] = entries[i];
-            cells[edge].push_back({{entries[i + 1], entries[i + 2], entries[i + 3]}});
-          }
+    const auto parts = dealii::Utilities::MPI::all_gather(dofs.get_communicator(), local);
+    // The columns lie between consecutive cell edges in x (those of the
+    // finest cells where the mesh is refined locally), keyed in units of
+    // 1e-9 m so that the cells of one column share their edges exactly; a
+    // coarser cell belongs to every column it spans.
+    const auto key = [](const double x) { return std::llround(x * 1e9); };
+    std::map<long long, double> edges;
+    for (const auto &part : parts)
+      for (std::size_t i = 0; i < part.size(); i += 5)
+        for (const double x : {part[i], part[i + 1]})
+          edges.emplace(key(x), x);
+    std::vector<long long> keys;
+    for (const auto &edge : edges)
+      keys.push_back(edge.first);
+    std::vector<std::vector<std::array<double, 3>>> cells(keys.size() - 1);
+    for (const auto &part : parts)
+      for (std::size_t i = 0; i < part.size(); i += 5)
+        {
+          const auto first = std::lower_bound(keys.begin(), keys.end(), key(part[i]));
+          const auto last  = std::lower_bound(keys.begin(), keys.end(), key(part[i + 1]));
+          for (auto k = first; k != last; ++k)
+            cells[k - keys.begin()].push_back({{part[i + 2], part[i + 3], part[i + 4]}});
+        }
     std::vector<DepositColumn> columns;
-    for (auto &[edge, column] : cells)
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k)
       {
-        std::sort(column.begin(), column.end());
-        columns.push_back(
-          {left_edge[edge], edge * 1e-9, isoline_height(column, settings.solid_fraction)});
+        std::sort(cells[k].begin(), cells[k].end());
+        columns.push_back({edges[keys[k]],
+                           keys[k + 1] * 1e-9,
+                           isoline_height(cells[k], settings.solid_fraction)});
       }
     return columns;
   }

@@ -129,12 +129,6 @@ namespace dilatant
                   "Deposit/" + deposit_entry,
                   prm.get(std::vector<std::string>{"Deposit"}, deposit_entry),
                   "the deposit needs 'Two-phase flow/Transport solid fraction = true'");
-    require_entry(!deposit.enabled() || !mesh_refinement.refines_locally(),
-                  "Deposit/" + deposit_entry,
-                  prm.get(std::vector<std::string>{"Deposit"}, deposit_entry),
-                  "the deposit measures need columns of cells of one width: no 'Mesh "
-                  "refinement/Minimum refinement level' and no mesh adaptation (during the run "
-                  "or initial)");
     create_step_size_limits();
     postprocessors = create_postprocessors(two_phase_flow,
                                            granular,

@@ -36,13 +36,6 @@ namespace dilatant
     unsigned int
     minimum_level(const dealii::Point<dim> &centre) const;
 
-    /** Whether the mesh may have cells of more than one size. */
-    bool
-    refines_locally() const
-    {
-      return minimum_level_function_is_set || adaptation_interval > 0 || initial_adaptations > 0;
-    }
-
     /** Whether the mesh is adapted after step @p step (1, 2, ...). */
     bool
     adapt_after(const unsigned int step) const
@@ -70,8 +63,6 @@ namespace dilatant
 
   private:
     std::shared_ptr<dealii::FunctionParser<2>> minimum_level_function;
-    /** 'Minimum refinement level' other than its default 0. */
-    bool minimum_level_function_is_set = false;
   };
 } // namespace dilatant
 

@@ -41,7 +41,8 @@ namespace dilatant
    * From it the front, the right edge of the last column whose deposit is
    * thicker than 'Front thickness' (a statistics column and a log line),
    * and the deposit profile at the listed times (deposit_profiles.csv).
-   * Uniform meshes (columns of cells aligned in x).
+   * On a locally refined mesh the columns are those of the finest cells;
+   * a coarser cell counts in each column it spans.
    */
   template <int dim>
   class DepositStatistics : public Postprocessor<dim>
