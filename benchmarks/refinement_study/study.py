@@ -2,8 +2,7 @@
 """A refinement study of a scene: runs it at a list of mesh settings and
 writes one table (cells, flow DoFs, steps, wall time, the relative L2
 difference of every probe series against a reference run and, where the
-scene reports them, the largest relative difference of the deposit front
-and of the deposit profiles) and a figure of those differences against
+scene reports them, of the deposit front and of the deposit profiles) and a figure of those differences against
 wall time.
 
     benchmarks/refinement_study/study.py SCENE OUT_DIR REFERENCE VARIANT...
@@ -17,8 +16,7 @@ time with the same entries (dilatant_tools.variants.run_cached); the table
 goes to OUT_DIR/study.md and the figure to OUT_DIR/study.png. The probe
 series are compared at the reference's output of every step, each run's
 series interpolated linearly in time. The front ('Deposit/Report front')
-is compared at the same times, as the largest |front - reference| /
-reference; each deposit profile ('Deposit/Profile times') as the relative L2
+is compared as a probe series; each deposit profile ('Deposit/Profile times') as the relative L2
 difference of the heights at the reference's columns (the run's profile
 interpolated linearly in x), the largest over the profile times. The wall time is the run's own
 ('Report wall time' is switched on); runs go one after another, in the
@@ -65,15 +63,11 @@ def relative_l2(t_ref, ref, t, values):
 
 
 def front_difference(reference, run):
-    """Largest |front - reference front| / reference front over the
-    reference's times (the run's front interpolated in time)."""
+    """Relative L2 difference of the front series, as for the probes."""
     if "Front position (m)" not in reference or "Front position (m)" not in run:
         return np.nan
-    t_ref, t = reference["Time (s)"], run["Time (s)"]
-    inside = t_ref <= t[-1] * (1 + 1e-12)
-    front = np.interp(t_ref[inside], t, run["Front position (m)"])
-    return np.max(np.abs(front - reference["Front position (m)"][inside])
-                  / reference["Front position (m)"][inside])
+    return relative_l2(reference["Time (s)"], reference["Front position (m)"],
+                       run["Time (s)"], run["Front position (m)"])
 
 
 def profile_difference(reference_directory, directory):
@@ -145,8 +139,8 @@ def main():
     rows = [r[:5] + ([r[5][k] for k in kept],) for r in rows]
     with open(os.path.join(args.out_dir, "study.md"), "w") as f:
         f.write("Scene `%s` to t = %g s; relative L2 difference of each probe series "
-                "from `%s` (front: largest relative difference; deposit profile: "
-                "largest relative L2 difference over the profile times).\n\n"
+                "and of the front from `%s` (deposit profile: the largest relative L2 "
+                "difference of the heights over the profile times).\n\n"
                 % (os.path.relpath(scene, ROOT), end_time, args.reference))
         f.write("| run | cells (end) | flow DoFs (end) | steps | wall time (s) | "
                 + " | ".join(measures) + " |\n")
@@ -164,6 +158,10 @@ def main():
         ax.plot([p[0] for p in points], [p[1] for p in points], "o-", label=probe)
         for wall, error, name in points:
             ax.annotate(name, (wall, error), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    reference_wall = [wall for name, _, _, _, wall, _ in rows if name == args.reference][0]
+    ax.axvline(reference_wall, color="k", ls="--", lw=0.8)
+    ax.annotate(args.reference + " (reference)", (reference_wall, 0.5), xycoords=("data", "axes fraction"),
+                rotation=90, fontsize=7, xytext=(-10, 0), textcoords="offset points")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("wall time (s)")
