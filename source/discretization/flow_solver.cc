@@ -116,7 +116,8 @@ namespace dilatant
         "factorization': FGMRES preconditioned by the MUMPS factorisation of "
         "an earlier matrix of the Picard iterations and time steps; "
         "refactorised when a solve needs more than 'Refactorization "
-        "threshold' iterations, fails, or the mesh changed. 'FGMRES with "
+        "threshold' iterations or the mesh changed; a solve those factors "
+        "have not finished after twice that many goes on with its own. 'FGMRES with "
         "block AMG' (experimental): one AMG V-cycle on a block-diagonal "
         "matrix (velocity block; pressure mass + Darcy Laplacian); converges "
         "only for weak drag, see doc/flow_solvers.md.");
@@ -240,10 +241,17 @@ namespace dilatant
             report.factorised = true;
             refactorize_next  = false;
           }
+        // The factors of an earlier matrix get at most twice the threshold
+        // of iterations: where the matrix has drifted too far from them
+        // they do not converge at all (2.5 mm Rondon cells), and the solve
+        // goes on from its iterate with the factors of its own matrix.
+        const unsigned int reused_iterations =
+          report.factorised ? max_iterations :
+                              std::min(max_iterations, 2 * refactorization_threshold);
         try
           {
             report.iterations = fgmres(A, x, b, *factorization,
-                                       relative_tolerance, max_iterations);
+                                       relative_tolerance, reused_iterations);
           }
         catch (const SolverControl::NoConvergence &)
           {
@@ -251,12 +259,10 @@ namespace dilatant
               throw std::runtime_error(
                 "FGMRES preconditioned by the factorisation of the same "
                 "matrix did not converge.");
-            // The matrix has drifted too far from the factorised one.
             factorization.reset();
             factorization = std::make_unique<Factorization>(A.trilinos_matrix());
             report.factorised = true;
-            x                 = 0;
-            report.iterations = max_iterations +
+            report.iterations = reused_iterations +
                                 fgmres(A, x, b, *factorization,
                                        relative_tolerance, max_iterations);
           }
