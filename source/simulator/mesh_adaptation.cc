@@ -154,11 +154,11 @@ namespace dilatant
         }
 
     triangulation.prepare_coarsening_and_refinement();
-    bool flagged = false;
+    bool changes = false;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned() && (cell->refine_flag_set() || cell->coarsen_flag_set()))
-        flagged = true;
-    return Utilities::MPI::logical_or(flagged, comm);
+        changes = true;
+    return Utilities::MPI::logical_or(changes, comm);
   }
 
 

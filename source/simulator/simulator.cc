@@ -154,13 +154,14 @@ namespace dilatant
     wall_clock.restart();
     write_run_files();
     setup_mesh_and_fields();
+    // The indicators of the initial state; the state itself is set anew on
+    // each new mesh rather than carried to it. A mesh no adaptation changes
+    // stays for the rest.
     for (unsigned int k = 0; k < mesh_refinement.initial_adaptations; ++k)
-      {
-        // The indicators of the initial state; the state itself is set
-        // anew on the new mesh rather than carried to it.
-        adapt_mesh(gate.start_time());
+      if (adapt_mesh(gate.start_time()))
         set_initial_state();
-      }
+      else
+        break;
     print_mesh_summary();
 
     double       time = gate.start_time();
