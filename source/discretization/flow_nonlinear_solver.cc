@@ -101,6 +101,27 @@ namespace dilatant
       converged          = residual.l2_norm() <= tolerance * scale;
       return residual.l2_norm() / scale;
     }
+
+    /**
+     * Constrained rows hold only a diagonal entry, as large as the cell
+     * matrices' (a stiff packing's viscosity), and distribute() has given
+     * their entries the constraint's values: at a hanging node that is not
+     * the row's own solution (0), and its residual, the diagonal times a
+     * velocity, can outweigh the rest of the residual by orders of magnitude,
+     * leaving FGMRES at a floor of round-off. Each constrained entry of @p x
+     * starts at the solution of its own row instead.
+     */
+    void
+    solve_constrained_rows(const TrilinosWrappers::SparseMatrix &A,
+                           const TrilinosWrappers::MPI::Vector  &b,
+                           const AffineConstraints<double>      &constraints,
+                           TrilinosWrappers::MPI::Vector        &x)
+    {
+      for (const types::global_dof_index i : x.locally_owned_elements())
+        if (constraints.is_constrained(i) && A.diag_element(i) != 0)
+          x[i] = b[i] / A.diag_element(i);
+      x.compress(VectorOperation::insert);
+    }
   } // namespace
 
 
@@ -159,6 +180,7 @@ namespace dilatant
         std::optional<TimerOutput::Scope> scope;
         if (problem.timer != nullptr)
           scope.emplace(*problem.timer, "flow linear solves");
+        solve_constrained_rows(A, b, constraints, iterate);
         const SolverReport solve = linear_solver.solve(
           A,
           iterate,

@@ -117,7 +117,9 @@ namespace dilatant
         "an earlier matrix of the Picard iterations and time steps; "
         "refactorised when a solve needs more than 'Refactorization "
         "threshold' iterations or the mesh changed; a solve those factors "
-        "have not finished after twice that many goes on with its own. 'FGMRES with "
+        "have not finished after twice that many goes on with its own, and the "
+        "next 2 solves (4, 8, ... 64 after give-ups in a row) factorise their own "
+        "matrix at once. 'FGMRES with "
         "block AMG' (experimental): one AMG V-cycle on a block-diagonal "
         "matrix (velocity block; pressure mass + Darcy Laplacian); converges "
         "only for weak drag, see doc/flow_solvers.md.");
@@ -173,7 +175,9 @@ namespace dilatant
   FlowSolver::clear()
   {
     factorization.reset();
-    refactorize_next = false;
+    refactorize_next           = false;
+    fresh_solves_left          = 0;
+    fresh_solves_after_give_up = 0;
   }
 
 
@@ -233,7 +237,10 @@ namespace dilatant
     else if (method == "FGMRES with reused factorization")
       {
         report.solver = "FGMRES/MUMPS";
-        if (!factorization || refactorize_next ||
+        const bool fresh = fresh_solves_left > 0;
+        if (fresh)
+          --fresh_solves_left;
+        if (!factorization || refactorize_next || fresh ||
             !factorization->fits(A.trilinos_matrix()))
           {
             factorization.reset(); // free the old factors first
@@ -259,6 +266,13 @@ namespace dilatant
               throw std::runtime_error(
                 "FGMRES preconditioned by the factorisation of the same "
                 "matrix did not converge.");
+            // Where the kept factors keep failing (the matrix changes too
+            // much from step to step), trying them is wasted work: the
+            // next 2, 4, 8, ... (at most 64) solves factorise their own
+            // matrix straight away, until kept factors succeed again.
+            fresh_solves_after_give_up =
+              std::min(64u, std::max(2u, 2 * fresh_solves_after_give_up));
+            fresh_solves_left = fresh_solves_after_give_up;
             factorization.reset();
             factorization = std::make_unique<Factorization>(A.trilinos_matrix());
             report.factorised = true;
@@ -266,6 +280,8 @@ namespace dilatant
                                 fgmres(A, x, b, *factorization,
                                        relative_tolerance, max_iterations);
           }
+        if (!report.factorised)
+          fresh_solves_after_give_up = 0; // the kept factors did it
         if (report.iterations > refactorization_threshold)
           refactorize_next = true;
         report.factorization_memory_mb = factorization->memory_mb();

@@ -81,6 +81,10 @@ namespace dilatant
     class Factorization;
     std::unique_ptr<Factorization> factorization;
     bool                           refactorize_next = false;
+    /** Solves that factorise their own matrix without trying the kept
+     *  factors, and how many the next give-up on kept factors sets. */
+    unsigned int fresh_solves_left = 0;
+    unsigned int fresh_solves_after_give_up = 0;
   };
 } // namespace dilatant
 
