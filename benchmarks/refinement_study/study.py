@@ -2,8 +2,8 @@
 """A refinement study of a scene: runs it at a list of mesh settings and
 writes one table (cells, flow DoFs, steps, wall time, the relative L2
 difference of every probe series against a reference run and, where the
-scene reports them, of the deposit front and of the deposit profiles) and a figure of those differences against
-wall time.
+scene reports them, of the deposit front and of the deposit profiles)
+and a figure of those differences against wall time.
 
     benchmarks/refinement_study/study.py SCENE OUT_DIR REFERENCE VARIANT...
         [--exe build/dilatant] [--end-time T]
@@ -16,9 +16,10 @@ time with the same entries (dilatant_tools.variants.run_cached); the table
 goes to OUT_DIR/study.md and the figure to OUT_DIR/study.png. The probe
 series are compared at the reference's output of every step, each run's
 series interpolated linearly in time. The front ('Deposit/Report front')
-is compared as a probe series; each deposit profile ('Deposit/Profile times') as the relative L2
-difference of the heights at the reference's columns (the run's profile
-interpolated linearly in x), the largest over the profile times. The wall time is the run's own
+is compared as a probe series; each deposit profile ('Deposit/Profile
+times') as the relative L2 difference of the heights at the reference's
+columns (the run's profile interpolated linearly in x), the largest over
+the profile times. The wall time is the run's own
 ('Report wall time' is switched on); runs go one after another, in the
 current directory (run from the repository root when the scene includes
 files relative to it). doc/studies/ holds the studies made with it.

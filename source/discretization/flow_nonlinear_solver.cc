@@ -118,8 +118,13 @@ namespace dilatant
                            TrilinosWrappers::MPI::Vector        &x)
     {
       for (const types::global_dof_index i : x.locally_owned_elements())
-        if (constraints.is_constrained(i) && A.diag_element(i) != 0)
-          x[i] = b[i] / A.diag_element(i);
+        if (constraints.is_constrained(i))
+          {
+            // distribute_local_to_global() gives every constrained row a
+            // nonzero diagonal.
+            Assert(A.diag_element(i) != 0, ExcInternalError());
+            x[i] = b[i] / A.diag_element(i);
+          }
       x.compress(VectorOperation::insert);
     }
   } // namespace
