@@ -3,7 +3,8 @@
 writes one table (cells, flow DoFs, steps, wall time, the relative L2
 difference of every probe series against a reference run and, where the
 scene reports them, of the deposit front and of the deposit profiles)
-and a figure of those differences against wall time.
+a figure of those differences against wall time, and a figure of the
+probe series themselves.
 
     benchmarks/refinement_study/study.py SCENE OUT_DIR REFERENCE VARIANT...
         [--exe build/dilatant] [--end-time T]
@@ -19,7 +20,8 @@ series interpolated linearly in time. The front ('Deposit/Report front')
 is compared as a probe series; each deposit profile ('Deposit/Profile
 times') as the relative L2 difference of the heights at the reference's
 columns (the run's profile interpolated linearly in x), the largest over
-the profile times. The wall time is the run's own
+the profile times. OUT_DIR/series.png draws every run's probe series
+against time, one panel per probe. The wall time is the run's own
 ('Report wall time' is switched on); runs go one after another, in the
 current directory (run from the repository root when the scene includes
 files relative to it). doc/studies/ holds the studies made with it.
@@ -91,6 +93,21 @@ def profile_difference(reference_directory, directory):
                       / np.linalg.norm(reference["Deposit height (m)"][ref]))
         largest = difference if np.isnan(largest) else max(largest, difference)
     return largest
+
+
+def plot_series(runs, names, probes, path):
+    """Every run's probe series against time, one panel per probe."""
+    fig, axes = plt.subplots(len(probes), 1, figsize=(6, 2.6 * len(probes)), sharex=True,
+                             squeeze=False)
+    for ax, probe in zip(axes[:, 0], probes):
+        for name in names:
+            ax.plot(runs[name]["Time (s)"], runs[name][probe], lw=1, label=name)
+        ax.set_ylabel(probe.replace(" (Pa)", "\n(Pa)"), fontsize=8)
+    axes[-1, 0].set_xlabel("t (s)")
+    axes[0, 0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    print("wrote " + path)
 
 
 def main():
@@ -171,6 +188,7 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(args.out_dir, "study.png"), dpi=120)
     print("wrote " + os.path.join(args.out_dir, "study.png"))
+    plot_series(runs, names, probes, os.path.join(args.out_dir, "series.png"))
 
 
 if __name__ == "__main__":
