@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""A refinement study of a scene: runs it at a list of mesh settings and
-writes one table (cells, flow DoFs, steps, wall time, the relative L2
-difference of every probe series against a reference run and, where the
-scene reports them, of the deposit front and of the deposit profiles)
-a figure of those differences against wall time, and a figure of the
-probe series themselves.
+"""A refinement study of a scene: runs it at a list of settings (mesh,
+time steps, any entries) and writes one table (cells, flow DoFs, steps,
+wall time, the relative L2 difference of every probe series against a
+reference run and, where the scene reports them, of the deposit front and
+of the deposit profiles), a figure of those differences against wall
+time, and a figure of the probe series themselves.
 
     benchmarks/refinement_study/study.py SCENE OUT_DIR REFERENCE VARIANT...
         [--exe build/dilatant] [--end-time T]
