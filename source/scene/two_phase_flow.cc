@@ -98,9 +98,14 @@ namespace dilatant
                         "How the frictional viscosity of 'Solid viscosity "
                         "model = granular rheology' is linearised in the "
                         "nonlinear iterations of a step: 'Picard' freezes "
-                        "it at the last iterate (from rest |S| grows only "
-                        "by tan(theta)/mu_s per iteration, so it can take "
-                        "hundreds of iterations); 'Newton' adds its "
+                        "it at the last iterate (from rest |S| grows by "
+                        "about the ratio of shear stress to yield stress "
+                        "per iteration: the first steps of a collapse take "
+                        "tens of iterations, later ones a few; with "
+                        "'Nonlinear tolerance' 1e-2 the Rondon columns' "
+                        "series at 1 ms steps are those of 0.25 ms steps, "
+                        "doc/studies/rondon_nonlinear_scheme.md); "
+                        "'Newton' adds its "
                         "derivatives with respect to |S| and to the "
                         "end-of-step solid pressure (drag and convection "
                         "stay Picard); 'lagged' takes it from the solution "
@@ -108,8 +113,11 @@ namespace dilatant
                         "and drag and convection from its velocities: one "
                         "linear solve per step, as in SedFoam; from rest "
                         "|S| grows by about the ratio of shear stress to "
-                        "yield stress per step. Picard and Newton iterate "
-                        "to the same convergence test.");
+                        "yield stress per step, so a failure starts a "
+                        "number of steps after its load, whatever their "
+                        "size. Picard and Newton iterate to the same "
+                        "convergence test ('Nonlinear tolerance'); Newton "
+                        "does not converge on a 2D collapse from rest.");
       prm.declare_entry("Coupling scheme",
                         "single pass",
                         Patterns::Selection("single pass|iterated"),
