@@ -169,10 +169,18 @@ def main():
                 name, cells, dofs, steps, wall, " | ".join(differences)))
     print(open(os.path.join(args.out_dir, "study.md")).read())
 
+    # A log axis needs positive differences: zeros (a front that did not
+    # move) and a study of the reference alone leave nothing to draw.
+    drawn = [(k, [(wall, errors[k], name) for name, _, _, _, wall, errors in rows
+                  if name != args.reference and errors[k] > 0]) for k in range(len(measures))]
+    drawn = [(k, points) for k, points in drawn if points]
+    if not drawn:
+        print("no differences to draw: study.png not written")
+        plot_series(runs, names, probes, os.path.join(args.out_dir, "series.png"))
+        return
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for k, probe in enumerate(measures):
-        points = [(wall, errors[k], name) for name, _, _, _, wall, errors in rows
-                  if name != args.reference]
+    for k, points in drawn:
+        probe = measures[k]
         ax.plot([p[0] for p in points], [p[1] for p in points], "o-", label=probe)
         for wall, error, name in points:
             ax.annotate(name, (wall, error), fontsize=7, xytext=(3, 3), textcoords="offset points")
