@@ -169,6 +169,7 @@ def main():
                 name, cells, dofs, steps, wall, " | ".join(differences)))
     print(open(os.path.join(args.out_dir, "study.md")).read())
 
+    plot_series(runs, names, probes, os.path.join(args.out_dir, "series.png"))
     # A log axis needs positive differences: zeros (a front that did not
     # move) and a study of the reference alone leave nothing to draw.
     drawn = [(k, [(wall, errors[k], name) for name, _, _, _, wall, errors in rows
@@ -176,7 +177,6 @@ def main():
     drawn = [(k, points) for k, points in drawn if points]
     if not drawn:
         print("no differences to draw: study.png not written")
-        plot_series(runs, names, probes, os.path.join(args.out_dir, "series.png"))
         return
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for k, points in drawn:
@@ -196,7 +196,6 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(args.out_dir, "study.png"), dpi=120)
     print("wrote " + os.path.join(args.out_dir, "study.png"))
-    plot_series(runs, names, probes, os.path.join(args.out_dir, "series.png"))
 
 
 if __name__ == "__main__":
