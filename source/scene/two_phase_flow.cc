@@ -94,7 +94,7 @@ namespace dilatant
                         "'Granular rheology'.");
       prm.declare_entry("Nonlinear scheme",
                         "Newton",
-                        Patterns::Selection("Picard|Newton|lagged"),
+                        Patterns::Selection("Picard|Newton"),
                         "How the frictional viscosity of 'Solid viscosity "
                         "model = granular rheology' is linearised in the "
                         "nonlinear iterations of a step: 'Picard' freezes "
@@ -109,14 +109,7 @@ namespace dilatant
                         "'Newton' adds its "
                         "derivatives with respect to |S| and to the "
                         "end-of-step solid pressure (drag and convection "
-                        "stay Picard); 'lagged' takes it from the solution "
-                        "and the solid pressure at the start of the step, "
-                        "and drag and convection from its velocities: one "
-                        "linear solve per step, as in SedFoam; from rest "
-                        "|S| grows by about the ratio of shear stress to "
-                        "yield stress per step, so a failure starts a "
-                        "number of steps after its load, whatever their "
-                        "size. Picard and Newton iterate to the same "
+                        "stay Picard). Both iterate to the same "
                         "convergence test ('Nonlinear tolerance'); Newton "
                         "does not converge on a 2D collapse from rest.");
       prm.declare_entry("Coupling scheme",
@@ -269,8 +262,7 @@ namespace dilatant
       {
         const std::string scheme = prm.get("Nonlinear scheme");
         viscosity_scheme         = scheme == "Newton" ? ViscosityScheme::newton :
-                                   scheme == "Picard" ? ViscosityScheme::picard :
-                                                        ViscosityScheme::lagged;
+                                                        ViscosityScheme::picard;
       }
       require_entry(!frictional_viscosity || uses_contact_pressure(),
                     "Two-phase flow/Solid viscosity model",
@@ -344,10 +336,6 @@ namespace dilatant
   bool
   TwoPhaseFlow<dim>::is_nonlinear() const
   {
-    // Lagged coefficients depend on the iterate only through the upwind
-    // ratios of the contact pressure in coupling passes after the first.
-    if (lagged_viscosity())
-      return iterated_coupling;
     return drag.beta > 0 || convection || frictional_viscosity;
   }
 

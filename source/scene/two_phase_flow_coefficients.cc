@@ -79,12 +79,8 @@ namespace dilatant
         const auto flow_cell = dof_cell<dim>(cell, *state.flow_dofs);
         flow_values.reinit(flow_cell);
         const FEValuesExtractors::Vector solid(0), fluid(dim);
-        // The solution the closures are evaluated with: the iterate, or
-        // with the lagged scheme the start of the step (viscosity, drag and
-        // convection alike, so that a step is one linear solve).
-        const bool lagged = flow.lagged_viscosity();
-        const TrilinosWrappers::MPI::Vector &closure_solution =
-          lagged ? *state.old : *state.iterate;
+        // The closures are evaluated with the last iterate.
+        const TrilinosWrappers::MPI::Vector &closure_solution = *state.iterate;
         flow_values[solid].get_function_values(closure_solution, u_s);
         flow_values[fluid].get_function_values(closure_solution, u_f);
         const bool inertia = flow.inertia != Inertia::off;
@@ -108,8 +104,7 @@ namespace dilatant
         if (c.contact)
           contact->reconstruct(phi_cell, state.step_size, c);
         // The frictional viscosity: |S| of the iterate, p_s = p_c at the end
-        // of the step as the iterate compacts the cell; lagged: |S| and p_s
-        // at the start of the step.
+        // of the step as the iterate compacts the cell.
         double solid_pressure = 0, packing_pressure = 0;
         if (flow.frictional_viscosity)
           {
@@ -118,12 +113,9 @@ namespace dilatant
               closure_solution, strain_rate);
             // The iterate's compaction rate: its cell-mean divergence, or
             // with upwind ratios (passes after the first) its weighted face
-            // fluxes, computed with the ratios. Lagged: none (p_s of the
-            // start of the step).
+            // fluxes, computed with the ratios.
             double compaction = 0;
-            if (lagged)
-              compaction = 0;
-            else if (c.contact && contact->upwind_weighted())
+            if (c.contact && contact->upwind_weighted())
               {
                 const std::vector<double> &fluxes = contact->iterate_fluxes();
                 for (const unsigned int f : phi_cell->face_indices())

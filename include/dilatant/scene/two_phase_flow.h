@@ -130,15 +130,12 @@ namespace dilatant
     bool frictional_viscosity = false;
     /**
      * 'Nonlinear scheme': how a step treats the frictional viscosity. Picard
-     * freezes it at the last iterate, Newton adds its derivatives, lagged
-     * takes it from the solution at the start of the step (one viscosity
-     * per step; only drag and convection are iterated).
+     * freezes it at the last iterate, Newton adds its derivatives.
      */
     enum class ViscosityScheme
     {
       picard,
-      newton,
-      lagged
+      newton
     };
     ViscosityScheme viscosity_scheme = ViscosityScheme::newton;
 
@@ -146,12 +143,6 @@ namespace dilatant
     newton() const
     {
       return frictional_viscosity && viscosity_scheme == ViscosityScheme::newton;
-    }
-
-    bool
-    lagged_viscosity() const
-    {
-      return frictional_viscosity && viscosity_scheme == ViscosityScheme::lagged;
     }
 
     /** How the nonlinear iterations are named in the log: "Newton" where
