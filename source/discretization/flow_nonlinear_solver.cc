@@ -45,6 +45,21 @@ namespace dilatant
                       "Relative residual below which the restarted "
                       "iterations take full updates ('Restart damping'). "
                       "Units: none.");
+    prm.declare_entry("Picard relaxation",
+                      "1.5",
+                      Patterns::Double(1., 2.),
+                      "With 'Nonlinear scheme = Picard' and the frictional "
+                      "viscosity: each update of the iterate is taken w "
+                      "times, u_k + w (u* - u_k), u* the solution of the "
+                      "system assembled with u_k (the damped restart takes "
+                      "'Restart damping' instead). From rest Picard "
+                      "converges linearly and slowly (a factor of about "
+                      "0.975 per iteration on the Rondon columns): on the "
+                      "dense column at 5 mm the first three steps take "
+                      "118, 87, 54 iterations at w = 1, 92, 68, 42 at 1.3, "
+                      "81, 59, 37 at 1.5, 73, 53, 33 at 1.7, and do not "
+                      "converge at 2 (doc/studies/rondon_nonlinear_scheme.md). "
+                      "1: plain Picard. Must be < 2. Units: none.");
     prm.declare_entry("Nonlinear tolerance",
                       "1e-8",
                       Patterns::Double(0.),
@@ -66,6 +81,11 @@ namespace dilatant
     tolerance                = prm.get_double("Nonlinear tolerance");
     restart_damping          = prm.get_double("Restart damping");
     restart_damping_residual = prm.get_double("Restart damping residual");
+    picard_relaxation        = prm.get_double("Picard relaxation");
+    require_entry(picard_relaxation < 2,
+                  "Two-phase flow/Picard relaxation",
+                  prm.get("Picard relaxation"),
+                  "must be < 2 (1: plain Picard)");
     require_entry(restart_damping > 0,
                   "Two-phase flow/Restart damping",
                   prm.get("Restart damping"),
@@ -179,8 +199,13 @@ namespace dilatant
               }
           }
 
-        const bool damped = damping < 1 && residual > damped_residual;
-        if (damped)
+        // The update's factor: the restart's damping while its residual
+        // is large, else the over-relaxation of Picard on the frictional
+        // viscosity (from the second iteration, when a residual is known).
+        const double factor = damping < 1 ? (residual > damped_residual ? damping : 1.) :
+                              problem.relaxed_updates && k > 0 ? picard_relaxation :
+                                                                  1.;
+        if (factor != 1)
           last_iterate = iterate;
         std::optional<TimerOutput::Scope> scope;
         if (problem.timer != nullptr)
@@ -193,8 +218,8 @@ namespace dilatant
           block_preconditioner ? &system.get_block_preconditioner() : nullptr,
           constant_modes);
         scope.reset();
-        if (damped)
-          iterate.sadd(damping, 1 - damping, last_iterate);
+        if (factor != 1)
+          iterate.sadd(factor, 1 - factor, last_iterate);
         constraints.distribute(iterate);
         ghosted_iterate = iterate;
         ++report.nonlinear_iterations;

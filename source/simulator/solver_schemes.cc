@@ -48,6 +48,8 @@ namespace dilatant
     problem.nonlinear = two_phase_flow.is_nonlinear();
     // The restart is for the plastic law (a frictional viscosity).
     problem.damped_restart = two_phase_flow.frictional_viscosity;
+    problem.relaxed_updates =
+      two_phase_flow.frictional_viscosity && !two_phase_flow.newton();
     problem.time           = time;
     problem.timer          = &timer;
 

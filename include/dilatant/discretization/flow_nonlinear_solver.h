@@ -56,6 +56,9 @@ namespace dilatant
       bool nonlinear = true;
       /** Whether non-converged iterations restart with damped updates. */
       bool damped_restart = false;
+      /** Whether the updates are over-relaxed by 'Picard relaxation'
+       *  (Picard iterations on the frictional viscosity). */
+      bool relaxed_updates = false;
       /** The time the step ends at (s), for messages. */
       double time = 0;
       /** If set, times the linear solves ("flow linear solves"). */
@@ -85,6 +88,9 @@ namespace dilatant
      */
     double restart_damping          = 0.5;
     double restart_damping_residual = 0.1;
+    /** Factor w of each update, u_k + w (u* - u_k), in the iterations of
+     *  a Problem with relaxed_updates but for the damped restart. */
+    double picard_relaxation = 1.5;
 
   private:
     /**
