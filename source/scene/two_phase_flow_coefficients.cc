@@ -80,9 +80,8 @@ namespace dilatant
         flow_values.reinit(flow_cell);
         const FEValuesExtractors::Vector solid(0), fluid(dim);
         // The closures are evaluated with the last iterate.
-        const TrilinosWrappers::MPI::Vector &closure_solution = *state.iterate;
-        flow_values[solid].get_function_values(closure_solution, u_s);
-        flow_values[fluid].get_function_values(closure_solution, u_f);
+        flow_values[solid].get_function_values(*state.iterate, u_s);
+        flow_values[fluid].get_function_values(*state.iterate, u_f);
         const bool inertia = flow.inertia != Inertia::off;
         if (inertia)
           {
@@ -110,7 +109,7 @@ namespace dilatant
           {
             flow_values_gradients.reinit(flow_cell);
             flow_values_gradients[solid].get_function_symmetric_gradients(
-              closure_solution, strain_rate);
+              *state.iterate, strain_rate);
             // The iterate's compaction rate: its cell-mean divergence, or
             // with upwind ratios (passes after the first) its weighted face
             // fluxes, computed with the ratios.

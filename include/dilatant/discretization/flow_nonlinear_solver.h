@@ -95,8 +95,9 @@ namespace dilatant
   private:
     /**
      * Iterations from @p iterate, each update scaled by @p damping while
-     * the relative residual is above @p damped_residual: whether they
-     * converged; if not, why in @p failure.
+     * the relative residual is above @p damped_residual, or with
+     * @p damping = 1 by picard_relaxation where the Problem asks for it:
+     * whether they converged; if not, why in @p failure.
      */
     bool
     iterate_to_convergence(FlowSystem<dim>                       &system,
