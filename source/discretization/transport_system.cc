@@ -147,33 +147,39 @@ namespace dilatant
 
 
   template <int dim>
-  TrilinosWrappers::MPI::Vector
+  std::pair<TrilinosWrappers::MPI::Vector, TrilinosWrappers::MPI::Vector>
   TransportSystem<dim>::surface_outflow_shares() const
   {
     TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
                                         dof_handler.get_communicator());
+    TrilinosWrappers::MPI::Vector owned_faces(owned);
     const auto value = [&](const auto &cell) { return std::max(cell_value(phi, cell), 0.); };
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          // A cell without a neighbour below or above (a wall, the domain
-          // boundary, a refined neighbour) lets all of its phi out.
-          const auto [phi_below, phi_above] =
-            values_below_and_above(cell, unit_down, value);
-          const double phi_K = value(cell);
-          owned[cell_dof(cell)] =
-            phi_below < 0 || phi_above < 0 ?
+          // A cell that is no surface (or whose packing or beyond lies
+          // past a wall, the domain boundary or a refinement interface)
+          // lets all of its phi out.
+          const SurfaceFaces faces = surface_faces(cell, unit_down, value);
+          const double       phi_K = value(cell);
+          const auto         i     = cell_dof(cell);
+          owned_faces[i]           = faces.surface;
+          owned[i] =
+            faces.surface < 0 ?
               1. :
               surface_outflow_share(phi_K,
                                     physics::packed_solid_fraction(phi_K,
-                                                                   phi_below,
-                                                                   phi_above),
-                                    phi_above,
+                                                                   faces.packing_value,
+                                                                   faces.beyond_value),
+                                    faces.beyond_value,
                                     surface_onset_fill);
         }
     owned.compress(VectorOperation::insert);
-    TrilinosWrappers::MPI::Vector ghosted = make_field(1.);
-    ghosted                               = owned;
+    owned_faces.compress(VectorOperation::insert);
+    std::pair<TrilinosWrappers::MPI::Vector, TrilinosWrappers::MPI::Vector> ghosted{
+      make_field(1.), make_field(-1.)};
+    ghosted.first  = owned;
+    ghosted.second = owned_faces;
     return ghosted;
   }
 
@@ -202,8 +208,9 @@ namespace dilatant
     TransportReport report;
     const MPI_Comm  comm = dof_handler.get_communicator();
     TrilinosWrappers::MPI::Vector next(dof_handler.locally_owned_dofs(), comm);
-    const TrilinosWrappers::MPI::Vector outflow_share =
-      sharp_surface ? surface_outflow_shares() : TrilinosWrappers::MPI::Vector();
+    const auto [outflow_share, surface_face] =
+      sharp_surface ? surface_outflow_shares() :
+                      std::pair<TrilinosWrappers::MPI::Vector, TrilinosWrappers::MPI::Vector>();
 
     for_each_cell_fluxes(
       dof_handler, solid_fluxes,
@@ -211,20 +218,17 @@ namespace dilatant
         const auto   i      = cell_dof(cell);
         const double own    = phi[i];
         double       change = 0, outflow = 0;
-        // With the sharp surface, what crosses the face below (above) the
-        // cell is the share of the upwind phi that the cell below (this
-        // cell) lets out through its upper face.
-        const std::array<int, 2> vertical =
-          sharp_surface ? faces_below_and_above(cell, unit_down) :
-                          std::array<int, 2>{{-1, -1}};
+        // With the sharp surface, what crosses a cell's surface face is
+        // the share of the upwind phi that it lets out through it (face
+        // 2a+1 of a cell meets face 2a of its neighbour along axis a).
+        const int surface = sharp_surface ? int(surface_face[i]) : -1;
         for_each_face_part(
           cell, solid_fluxes, fluxes,
           [&](const unsigned int face_no, const auto &neighbor, const double flux) {
             if (flux >= 0)
               {
                 outflow += flux;
-                change += flux * own *
-                          (int(face_no) == vertical[1] ? outflow_share[i] : 1.);
+                change += flux * own * (int(face_no) == surface ? outflow_share[i] : 1.);
               }
             else if (neighbor.state() == IteratorState::valid)
               {
@@ -232,7 +236,9 @@ namespace dilatant
                 // too); through the domain boundary clear fluid (phi = 0)
                 // enters.
                 const auto j = cell_dof(neighbor);
-                change += flux * phi[j] * (int(face_no) == vertical[0] ? outflow_share[j] : 1.);
+                const bool theirs =
+                  sharp_surface && int(surface_face[j]) == int(face_no ^ 1u);
+                change += flux * phi[j] * (theirs ? outflow_share[j] : 1.);
               }
           });
         const double volume   = cell->measure();

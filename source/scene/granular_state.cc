@@ -93,16 +93,18 @@ namespace dilatant
       if (cell->is_locally_owned())
         {
           const double phi_K = value(cell);
-          // The face neighbours most nearly below and above the cell; a
-          // cell without one (a wall, the domain boundary, a refined
-          // neighbour) keeps its own phi.
-          const auto [phi_below, phi_above] =
-            values_below_and_above(cell, unit_down, value);
+          // The face neighbour most nearly above the cell (-1 without one:
+          // a wall, the domain boundary, a refined neighbour) for the share
+          // of the weight cap.
+          const double phi_above = values_below_and_above(cell, unit_down, value)[1];
           const auto i = cell_dof(cell);
-          packed[i] =
-            phi_below < 0 || phi_above < 0 ?
-              phi_K :
-              physics::packed_solid_fraction(phi_K, phi_below, phi_above);
+          // The packing beside or below the cell, in any orientation.
+          const SurfaceFaces faces = surface_faces(cell, unit_down, value);
+          packed[i] = faces.surface < 0 ?
+                        phi_K :
+                        physics::packed_solid_fraction(phi_K,
+                                                       faces.packing_value,
+                                                       faces.beyond_value);
           if (weight_cap)
             share[i] = phi_K <= 0     ? 1. :
                               phi_above < 0 ? 0. :
@@ -147,31 +149,34 @@ namespace dilatant
     const double                                          relaxed) const
   {
     std::array<double, 2> pressures{{-1., -1.}}, fractions{{-1., -1.}};
-    // Heights along gravity of this cell, the one below and
-    // the one above; the surface share of the one above.
-    double height = 0, height_below = 0, height_above = 0, share_above = 0;
-    const auto faces = faces_below_and_above(cell, surface_down);
+    // Widths, across the surface, of this cell, of the one on the side of
+    // its packing ('below') and of the one beyond its surface ('above'); the
+    // surface share of the one beyond. On a bed of layers these are the
+    // cells below and above.
+    double     height = 0, height_below = 0, height_above = 0, share_above = 0;
+    const auto value  = [&](const auto &c) { return std::max(cell_value(phi, c), 0.); };
+    const SurfaceFaces surface = surface_faces(cell, surface_down, value);
+    const std::array<int, 2> faces{{surface.packing, surface.surface}};
     for (const unsigned int k : {0u, 1u})
       if (faces[k] >= 0)
-        if (const auto n = cell_across(cell, faces[k]);
-            n.state() == IteratorState::valid && !n->has_children())
-          {
-            const auto j = cell_dof(n);
-            pressures[k] = shear_pressure(j);
-            fractions[k] = std::max(double(phi[j]), 0.);
-            const Point<dim> face = cell->face(faces[k])->center();
-            if (k == 0)
-              {
-                height       = 2 * std::abs((face - cell->center()) * surface_down);
-                height_below = 2 * std::abs((face - n->center()) * surface_down);
-              }
-            else
-              {
-                height_above = 2 * std::abs((face - n->center()) * surface_down);
-                if (upper_surface_share.size() != 0)
-                  share_above = upper_surface_share[j];
-              }
-          }
+        {
+          const auto n = cell_across(cell, faces[k]);
+          const auto j = cell_dof(n);
+          pressures[k] = shear_pressure(j);
+          fractions[k] = std::max(double(phi[j]), 0.);
+          const Point<dim> face = cell->face(faces[k])->center();
+          if (k == 0)
+            {
+              height       = 2 * (face - cell->center()).norm();
+              height_below = 2 * (face - n->center()).norm();
+            }
+          else
+            {
+              height_above = 2 * (face - n->center()).norm();
+              if (upper_surface_share.size() != 0)
+                share_above = upper_surface_share[j];
+            }
+        }
     if (pressures[0] >= 0 && fractions[1] >= 0)
       {
         const double share = partial_cell_surface_share(fractions[1], phi_K);

@@ -17,16 +17,19 @@ namespace dilatant
       "With 'Two-phase flow/Shear-induced pressure': how a cell at the surface of a "
       "packing, partly filled as the surface passes through it, reads p_ss. "
       "'packed part': its grains form a packing of solid fraction phi_e = "
-      "phi + s (phi_below - phi)^+, s = clamp(1 - phi_above/phi, 0, 1) (phi "
-      "of the face neighbours below and above along gravity), which fills "
+      "phi + s (phi_below - phi)^+, s = clamp(1 - phi_above/phi, 0, 1), "
+      "phi_below that of its packing neighbour (the face neighbour with the "
+      "most grains, more than the cell, among those not above it) and "
+      "phi_above that of the neighbour opposite it, in any orientation (below "
+      "and above on a bed, the packing and the fluid beside a flank), which fills "
       "the part f = phi/phi_e of the cell. p_inf is that of phi_e; the "
       "pressure of the packing, p_c + w(phi_e) g(f) p_ss, is the one of its "
       "viscous number (frictional viscosity and dilatancy law); the cell's "
       "mean solid pressure is p_c + f w(phi_e) g(f) p_ss (g: 'Cell fill "
       "threshold'). Inside a packing phi_e = phi "
       "and both are p_c + w(phi) p_ss. The packing of a surface cell is the "
-      "top of the packing below it: its p_ss is held to at most the p_ss of "
-      "the cell below, in the cell's share s. 'cell mean': phi_e = phi "
+      "top of its neighbour's packing: its p_ss is held to at most the p_ss "
+      "of that neighbour, in the cell's share s. 'cell mean': phi_e = phi "
       "everywhere: a partly filled surface cell cannot carry its weight by "
       "its solid pressure. The avalanche scene uses 'packed part' with "
       "'Transport = sharp surface' and 'Cell pressure cap = cell weight' "
@@ -38,8 +41,9 @@ namespace dilatant
       "cell below",
       Patterns::Selection("cell below|linear profile|cell weight"),
       "With 'Cell closures = packed part': the cap of the p_ss of a "
-      "surface cell, in its surface share s. 'cell below': the p_ss of the "
-      "cell below it. 'linear profile': under clear fluid, the mean over the "
+      "surface cell, in its surface share s. 'cell below': the p_ss of its "
+      "packing neighbour (the cell below on a bed; 'Cell closures'), which "
+      "'below' means in all three. 'linear profile': under clear fluid, the mean over the "
       "packed part of a pressure that falls linearly from the p_ss of the "
       "cell below, at its centre, to 0 at the packing's surface, r = f/(1 + "
       "2 f) of it on a uniform mesh (f the packed fraction of the cell's "
@@ -92,13 +96,14 @@ namespace dilatant
       prm.declare_entry("Transport",
                         "upwind",
                         Patterns::Selection("upwind|sharp surface"),
-                        "How phi crosses the upper face of a cell (the face "
-                        "most nearly against gravity). 'upwind': with the "
+                        "How phi crosses the surface face of a cell (the face "
+                        "opposite its packing neighbour, as in 'Cell "
+                        "closures'; the upper face on a bed). 'upwind': with the "
                         "cell's mean phi, so a packing rising through a cell "
                         "leaks grains into the clear fluid above long before "
                         "its surface reaches that face. 'sharp surface': a "
-                        "cell under sparser grains holds its phi as a "
-                        "packing of phi_e at its bottom (phi_e as in "
+                        "cell beside sparser grains holds its phi as a "
+                        "packing of phi_e against its packing neighbour (phi_e as in "
                         "'Cell closures = packed part') and lets "
                         "out only the share 1 - s (1 - r) of it, s = "
                         "clamp(1 - phi_above/phi, 0, 1), r rising from 0 at "
@@ -114,7 +119,7 @@ namespace dilatant
                         Patterns::Double(0., 0.999),
                         "'Transport = sharp surface': the fill "
                         "phi/phi_e of a surface cell from which its grains "
-                        "begin to leave through its upper face (all of them "
+                        "begin to leave through its surface face (all of them "
                         "at fill 1). Units: none.");
     prm.leave_subsection();
   }

@@ -2,7 +2,10 @@
 // against hand values, on a column of four unit cells moved upwards at
 // u_s = (0, 0.1) m/s for dt = 1 s (Courant number 0.1), gravity down:
 // a packing of 0.56 in the two lower rows, a partly filled surface cell
-// above it and clear fluid at the top.
+// above it and clear fluid at the top. The sharp surface is read in any
+// orientation: with gravity along x the packing lies beside the surface
+// cell, and the result is the same; with gravity up there is no surface
+// (grains do not rest under a packing) and the result is upwind.
 
 #include <dilatant/discretization/transport_system.h>
 
@@ -93,4 +96,13 @@ main(int argc, char **argv)
   // A full surface cell (0.56 over 0.56) lets all out, as upwind:
   // 0.504, 0.56, 0.56, 0.056.
   step(transport, flow_dofs, flow, 0.56, "sharp, surface cell 0.56");
+  // Gravity along +x: the cells' faces below and above are the walls, the
+  // packing lies beside row 3 (its neighbour at lower y), its surface
+  // face is the one to row 4: as with gravity down, 0.504 0.56 0.336 0.
+  transport.set_sharp_surface(Tensor<1, 2>({1., 0.}), 0.9);
+  step(transport, flow_dofs, flow, 0.28, "sharp, gravity along x, surface cell 0.28");
+  // Gravity up: the denser neighbour of row 3 is above it (along gravity
+  // below it lies row 4, clear fluid): no surface, upwind as the first line.
+  transport.set_sharp_surface(Tensor<1, 2>({0., 1.}), 0.9);
+  step(transport, flow_dofs, flow, 0.28, "sharp, gravity up, surface cell 0.28");
 }

@@ -98,6 +98,55 @@ namespace dilatant
           values[i] = value(neighbor);
     return values;
   }
+
+  /**
+   * The faces of a cell at the surface of a packing, in any orientation:
+   * @p packing, the face towards the neighbour with the most grains among
+   * those not above the cell (grains lie on a packing below or beside
+   * them, never under one), and @p surface, the face opposite it, with the
+   * values of the neighbours across them. Both -1 where no neighbour holds
+   * more than the cell, or where either neighbour is missing (a wall, the
+   * domain boundary) or of another size (a refinement interface). On a bed
+   * of layers it is the cell below and the cell above.
+   */
+  struct SurfaceFaces
+  {
+    int    packing        = -1;
+    int    surface        = -1;
+    double packing_value  = -1;
+    double beyond_value   = -1;
+  };
+
+  template <int dim, typename Iterator, typename Value>
+  SurfaceFaces
+  surface_faces(const Iterator &cell, const dealii::Tensor<1, dim> &unit_down, const Value &value)
+  {
+    const auto same_size = [&](const Iterator &n) {
+      return n.state() == dealii::IteratorState::valid && !n->has_children() &&
+             n->level() == cell->level();
+    };
+    const int    above = faces_below_and_above(cell, unit_down)[1];
+    SurfaceFaces faces;
+    double       most = value(cell);
+    for (const unsigned int f : cell->face_indices())
+      if (int(f) != above)
+        if (const auto n = cell_across(cell, f); same_size(n) && value(n) > most)
+          {
+            most          = value(n);
+            faces.packing = f;
+          }
+    if (faces.packing < 0)
+      return faces;
+    // Faces 2a and 2a+1 of a deal.II cell are opposite along axis a.
+    const unsigned int opposite = faces.packing ^ 1u;
+    const auto         beyond   = cell_across(cell, opposite);
+    if (!same_size(beyond))
+      return SurfaceFaces();
+    faces.surface       = opposite;
+    faces.packing_value = most;
+    faces.beyond_value  = value(beyond);
+    return faces;
+  }
 } // namespace dilatant
 
 #endif

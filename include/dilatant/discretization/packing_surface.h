@@ -74,11 +74,12 @@ namespace dilatant
   }
   /**
    * 'Packing surface/Transport = sharp surface': the part of its
-   * phi that a cell carries out through its upper face (the face most
-   * nearly against gravity). A cell of solid fraction @p phi under
-   * @p phi_above, whose grains form a packing of @p phi_packed at its
-   * bottom (physics::packed_solid_fraction), holds clear fluid at its top
-   * until that packing fills it: of the fill f = phi/phi_packed, nothing
+   * phi that a cell carries out through its surface face (surface_faces():
+   * the upper face on a bed). A cell of solid fraction @p phi beside
+   * @p phi_above beyond that face, whose grains form a packing of
+   * @p phi_packed against its packing neighbour
+   * (physics::packed_solid_fraction), holds clear fluid at that face
+   * until the packing fills it: of the fill f = phi/phi_packed, nothing
    * leaves below @p onset_fill, all of phi at f = 1, linearly between.
    * Weighted by the surface share s = clamp(1 - phi_above/phi, 0, 1), so
    * that a cell inside a packing (s ~ 0) is the upwind cell it always was:

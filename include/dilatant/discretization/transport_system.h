@@ -3,6 +3,7 @@
 
 #include <dilatant/discretization/solid_face_fluxes.h>
 
+#include <utility>
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/solution_transfer.h>
@@ -70,11 +71,12 @@ namespace dilatant
 
     /**
      * 'Packing surface/Transport = sharp surface': from now on a
-     * cell lets out through its upper face (most nearly against gravity
-     * @p down) only the share surface_outflow_share() of its phi, so that
-     * a rising packing fills the cell that holds its surface before grains
-     * enter the clear fluid above (@p onset_fill: the fill from which they
-     * begin to). Conservative: each face carries one value.
+     * cell lets out through its surface face (surface_faces(), gravity
+     * @p down: the upper face on a bed, the outer one at a flank) only the
+     * share surface_outflow_share() of its phi, so that a packing that
+     * grows into a cell fills it before grains enter the clear fluid
+     * beyond (@p onset_fill: the fill from which they begin to).
+     * Conservative: each face carries one value.
      */
     void
     set_sharp_surface(const dealii::Tensor<1, dim> &down, const double onset_fill);
@@ -151,8 +153,12 @@ namespace dilatant
     }
 
   private:
-    /** The share of phi each cell lets out through its upper face (ghosted). */
-    dealii::TrilinosWrappers::MPI::Vector
+    /**
+     * The share of phi each cell lets out through its surface face, and
+     * that face's number (-1 where the cell is no surface; surface_faces()),
+     * both ghosted.
+     */
+    std::pair<dealii::TrilinosWrappers::MPI::Vector, dealii::TrilinosWrappers::MPI::Vector>
     surface_outflow_shares() const;
 
     bool                   sharp_surface = false;

@@ -257,8 +257,8 @@ namespace dilatant
      * The solid fraction phi_e of the packing inside a cell at the surface
      * of a packing, partly filled as the surface passes through it: its
      * grains form the packing below it over part of the cell, clear fluid
-     * the rest. From the cell's phi and those of its neighbours below and
-     * above (along gravity):
+     * the rest. From the cell's phi, its packing neighbour's and the one's
+     * beyond it (surface_faces(): below and above on a bed, any orientation):
      *   phi_e = phi + s (phi_below - phi)^+,  s = clamp(1 - phi_above / phi, 0, 1),
      * so a cell under clear fluid (phi_above = 0) takes the packing below
      * it, a cell inside a packing (phi_above ~ phi) keeps its own phi, and
