@@ -93,10 +93,6 @@ namespace dilatant
       if (cell->is_locally_owned())
         {
           const double phi_K = value(cell);
-          // The face neighbour most nearly above the cell (-1 without one:
-          // a wall, the domain boundary, a refined neighbour) for the share
-          // of the weight cap.
-          const double phi_above = values_below_and_above(cell, unit_down, value)[1];
           const auto i = cell_dof(cell);
           // The packing beside or below the cell, in any orientation.
           const SurfaceFaces faces = surface_faces(cell, unit_down, value);
@@ -106,9 +102,15 @@ namespace dilatant
                                                        faces.packing_value,
                                                        faces.beyond_value);
           if (weight_cap)
-            share[i] = phi_K <= 0     ? 1. :
-                              phi_above < 0 ? 0. :
-                                              partial_cell_surface_share(phi_above, phi_K);
+            {
+              // The share along gravity: the face neighbour most nearly
+              // above (-1 without one: a wall, the domain boundary, a
+              // refined neighbour).
+              const double phi_above = values_below_and_above(cell, unit_down, value)[1];
+              share[i] = phi_K <= 0     ? 1. :
+                         phi_above < 0 ? 0. :
+                                         partial_cell_surface_share(phi_above, phi_K);
+            }
         }
     packed.compress(VectorOperation::insert);
     if (packed_solid_fraction.size() == 0)

@@ -41,9 +41,9 @@ namespace dilatant
       "cell below",
       Patterns::Selection("cell below|linear profile|cell weight"),
       "With 'Cell closures = packed part': the cap of the p_ss of a "
-      "surface cell, in its surface share s. 'cell below': the p_ss of its "
-      "packing neighbour (the cell below on a bed; 'Cell closures'), which "
-      "'below' means in all three. 'linear profile': under clear fluid, the mean over the "
+      "surface cell, in its surface share s; 'below' is its packing "
+      "neighbour ('Cell closures'; the cell below on a bed) in all three. "
+      "'cell below': the p_ss of that cell. 'linear profile': under clear fluid, the mean over the "
       "packed part of a pressure that falls linearly from the p_ss of the "
       "cell below, at its centre, to 0 at the packing's surface, r = f/(1 + "
       "2 f) of it on a uniform mesh (f the packed fraction of the cell's "
