@@ -6,8 +6,8 @@ times, and a table of the differences.
 
     benchmarks/rondon/compare_with_data.py DENSE_RUN LOOSE_RUN OUT_DIR
 
-DENSE_RUN and LOOSE_RUN are 'Output directory' of benchmarks/rondon/dense.prm
-and loose.prm runs ('-' to leave one out); the probes and the column come from
+DENSE_RUN and LOOSE_RUN are 'Output directory' of prm/rondon_dense.prm
+and prm/rondon_loose.prm runs ('-' to leave one out); the probes and the column come from
 each run's parameters.prm. Writes OUT_DIR/rondon_front.png,
 rondon_pressure.png, rondon_profiles.png and prints the table (Markdown).
 Only times a run reached are compared."""
