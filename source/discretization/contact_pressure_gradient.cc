@@ -57,8 +57,16 @@ namespace dilatant
   {
     // p_c + W p_ss at the start of the step (W the network weight, times
     // the fill in a surface cell; the sources keep p_ss at 0 where the
-    // grains form no network).
-    return physics::solid_pressure(*inputs.law, k.phi, k.phi_pl, k.p_ss, k.phi_e);
+    // grains form no network). The plastic change the dilatancy will make
+    // over the step enters p_c to first order, as the change of phi does
+    // through the bulk viscosity: p_c depends on phi - phi_pl, so the
+    // flow dilates the packing as its phi_pl falls instead of one step
+    // later, and the step need not resolve the fall of phi_pl in p_c.
+    const double p_c_change =
+      std::max(physics::contact_pressure_plastic_derivative(*inputs.law, k.phi, k.phi_pl) *
+                 k.phi_pl_change,
+               -physics::contact_pressure(*inputs.law, k.phi, k.phi_pl));
+    return physics::solid_pressure(*inputs.law, k.phi, k.phi_pl, k.p_ss, k.phi_e) + p_c_change;
   }
 
 
@@ -99,7 +107,7 @@ namespace dilatant
     // The viscous number reads the pressure of the cell's packing.
     excess =
       physics::packing_solid_pressure(*inputs.law, own.phi, own.phi_pl, own.p_ss, own.phi_e) -
-      p_c;
+      physics::solid_pressure(*inputs.law, own.phi, own.phi_pl, own.p_ss, own.phi_e);
     c.contact_bulk_viscosity = bulk_viscosity(own, step_size);
     c.contact_faces.assign(phi_cell->n_faces(),
                            typename FlowCoefficients<dim>::ContactFace());

@@ -64,7 +64,10 @@ namespace dilatant
   {
     uniform_plastic_fraction = initial_plastic_fraction;
     if (dilatancy)
-      phi_pl = transport.make_field(initial_plastic_fraction);
+      {
+        phi_pl       = transport.make_field(initial_plastic_fraction);
+        plastic_rate = transport.make_field(0.);
+      }
     if (shear_induced_pressure)
       p_ss = transport.make_field(0.);
   }
@@ -225,9 +228,13 @@ namespace dilatant
     const FEValuesExtractors::Vector solid(0);
     const auto &dofs = transport.get_dof_handler();
     const auto &phi  = transport.solid_fraction();
-    TrilinosWrappers::MPI::Vector next_pl, next_ss;
+    TrilinosWrappers::MPI::Vector next_pl, next_ss, next_rate;
     if (dilatancy)
-      next_pl.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
+      {
+        next_pl.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
+        next_rate.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
+        random_close_packing = law.random_close_packing;
+      }
     if (shear_induced_pressure)
       next_ss.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
     for (const auto &cell : dofs.active_cell_iterators())
@@ -267,6 +274,7 @@ namespace dilatant
               next_pl[i] = network ? physics::evolved_plastic_fraction(
                                        law, phi_pl, delta, shear_rate, dt) :
                                      phi_pl;
+              next_rate[i] = network ? delta * shear_rate : 0.;
               // The log reports phi_pl of the network cells below the cap
               // phi_rcp. The step limit counts those whose contact pressure
               // depends on phi_pl: not those held at the cap, nor those
@@ -319,6 +327,8 @@ namespace dilatant
       {
         next_pl.compress(VectorOperation::insert);
         phi_pl = next_pl;
+        next_rate.compress(VectorOperation::insert);
+        plastic_rate = next_rate;
       }
     if (shear_induced_pressure)
       {

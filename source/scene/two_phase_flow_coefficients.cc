@@ -53,10 +53,16 @@ namespace dilatant
             inputs.packing = [&state = this->state](const auto &phi_cell) {
               const auto   i   = cell_dof(phi_cell);
               const double phi = std::max(double((*state.solid_fraction)[i]), 0.);
+              // Passes after the first read phi_pl of the end of the step.
+              const double change =
+                state.previous_pass == nullptr ?
+                  state.granular->expected_plastic_change(i, state.step_size) :
+                  0.;
               return CellPacking{phi,
                                  state.granular->plastic_fraction(i),
                                  state.granular->shear_pressure(i),
-                                 state.granular->packed_fraction(i, phi)};
+                                 state.granular->packed_fraction(i, phi),
+                                 change};
             };
             inputs.flow_dofs               = state.flow_dofs;
             inputs.iterate                 = state.iterate;

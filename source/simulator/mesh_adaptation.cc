@@ -187,7 +187,7 @@ namespace dilatant
       flow_system.get_dof_handler());
     flow_transfer.prepare_for_coarsening_and_refinement({&solution, &flow_old, &flow_older});
     std::vector<TrilinosWrappers::MPI::Vector *> cell_fields;
-    for (auto *field : {&granular.phi_pl, &granular.p_ss})
+    for (auto *field : {&granular.phi_pl, &granular.plastic_rate, &granular.p_ss})
       if (field->size() != 0)
         cell_fields.push_back(field);
     for (const auto &postprocessor : postprocessors)

@@ -54,8 +54,9 @@ namespace dilatant
                         "With 'Two-phase flow/Dilatancy': the step is cut so "
                         "that phi_pl changes by at most this fraction of "
                         "itself, |delta| |S| dt, at the rates of the last "
-                        "step (the contact pressure sees the change of "
-                        "phi_pl only from the next step on). Units: none.");
+                        "step (the contact pressure of the step takes the "
+                        "change at those rates, linearised; the limit bounds "
+                        "the error of the lagged rate). Units: none.");
       prm.declare_entry("Maximum step cuts",
                         "4",
                         Patterns::Integer(0, 20),

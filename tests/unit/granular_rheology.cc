@@ -39,6 +39,14 @@ main()
     std::cout << "contact pressure, phi " << phi << ", phi_pl 0.58: "
               << contact_pressure(r, phi, 0.58) << " Pa, derivative "
               << contact_pressure_derivative(r, phi, 0.58) << " Pa\n";
+  // d p_c/d phi_pl at fixed phi, phi_pl = 0.58: phi 0.57: 0;  phi 0.6:
+  //   -3 * 100 * 4e-4 / 9.765625e-9 = -1.2288e7 Pa;  phi 0.63 (the tangent
+  //   continuation from phi* = 0.62, excess 0.04, gap 0.005): -3 * 100 *
+  //   1.6e-3 / 3.125e-12 - 100 (6 * 0.04 / 3.125e-12 + 15 * 1.6e-3 /
+  //   1.5625e-14) * 0.01 = -1.536e11 - 1.6128e12 = -1.7664e12 Pa.
+  for (const double phi : {0.57, 0.6, 0.63})
+    std::cout << "d p_c / d phi_pl, phi " << phi << ", phi_pl 0.58: "
+              << contact_pressure_plastic_derivative(r, phi, 0.58) << " Pa\n";
   // Continuity of the C1 extension at phi*: across [phi* - 1e-12, phi* +
   // 1e-12] p_c changes by slope * 2e-12 = 4.4e0 Pa, 2.15e-9 of p_c: no jump.
   std::cout << "contact pressure jump at phi*: "

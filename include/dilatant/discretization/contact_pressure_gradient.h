@@ -20,12 +20,17 @@ namespace dilatant
   struct CellPacking
   {
     double phi, phi_pl, p_ss, phi_e;
+    /** The change of phi_pl expected over the step at the cell's last
+     *  dilatancy rate (0 in coupling passes after the first). */
+    double phi_pl_change = 0;
   };
 
   /**
    * The solid pressure of a cell as the flow system takes it (contact
    * pressure implicit in the step): its start value p_c(phi^n, phi_pl) +
-   * p_ss, its bulk viscosity dt phi dp_c/dphi, and the weights of its
+   * (d p_c/d phi_pl) Delta phi_pl + p_ss, Delta phi_pl the plastic change
+   * expected over the step, its bulk viscosity dt phi dp_c/dphi, and the
+   * weights of its
    * reconstructed gradient: per axis the mean of the differences to the
    * face neighbours over their centre distance; towards a neighbour without
    * solid pressure the difference is taken over the distance to the shared
@@ -117,7 +122,8 @@ namespace dilatant
     double
     bulk_viscosity(const CellPacking &k, double step_size) const;
 
-    /** p_c + W p_ss of a packing at the start of the step (Pa). */
+    /** p_c + W p_ss of a packing at the start of the step, with the
+     *  expected plastic change linearised into p_c (Pa). */
     double
     start_pressure(const CellPacking &k) const;
 

@@ -139,6 +139,33 @@ namespace dilatant
     }
 
     /**
+     * d p_c / d phi_pl at fixed phi (Pa), consistent with contact_pressure:
+     * -3 E (phi - phi_pl)^2 / (phi_rcp - phi)^5 inside the law, the
+     * derivative of its tangent continuation beyond phi*, 0 without
+     * contacts.
+     */
+    inline double
+    contact_pressure_plastic_derivative(const GranularRheology &r,
+                                        const double            phi,
+                                        const double            phi_pl)
+    {
+      if (r.linear_contact_law)
+        return phi >= phi_pl ? -r.linear_contact_modulus : 0.;
+      const double phi_star = r.random_close_packing - r.contact_guard_distance;
+      const double at       = std::min(phi, phi_star);
+      const double excess   = std::max(at - phi_pl, 0.);
+      if (excess <= 0)
+        return 0.;
+      const double gap      = r.random_close_packing - at;
+      double       slope    = -3 * r.contact_modulus * excess * excess / std::pow(gap, 5);
+      if (phi > phi_star)
+        slope -= r.contact_modulus *
+                 (6 * excess / std::pow(gap, 5) + 15 * excess * excess / std::pow(gap, 6)) *
+                 (phi - phi_star);
+      return slope;
+    }
+
+    /**
      * Viscous number I_v = rho_f nu_f |S| / max(p_s, p_floor), with
      * @p fluid_dynamic_viscosity = rho_f nu_f (Pa s) and |S| the shear rate.
      */

@@ -121,6 +121,21 @@ namespace dilatant
       return dilatancy ? double(phi_pl[i]) : uniform_plastic_fraction;
     }
 
+    /**
+     * The change of phi_pl of a cell over a step of @p dt at its last
+     * rate delta |S| (0 before the first step and without dilatancy).
+     */
+    double
+    expected_plastic_change(const dealii::types::global_dof_index i, const double dt) const
+    {
+      if (!dilatancy || plastic_rate.size() == 0)
+        return 0.;
+      const double phi_pl_now = phi_pl[i];
+      return std::min(phi_pl_now * std::exp(-double(plastic_rate[i]) * dt),
+                      std::max(phi_pl_now, random_close_packing)) -
+             phi_pl_now;
+    }
+
     /** p_ss of a cell. */
     double
     shear_pressure(const dealii::types::global_dof_index i) const
@@ -130,6 +145,8 @@ namespace dilatant
 
     /** Ghosted fields (empty when switched off). */
     dealii::TrilinosWrappers::MPI::Vector phi_pl;
+    /** delta |S| of each cell's last source update (1/s; with phi_pl). */
+    dealii::TrilinosWrappers::MPI::Vector plastic_rate;
     dealii::TrilinosWrappers::MPI::Vector p_ss;
     /** phi_e per cell (ghosted; empty unless 'packed part' with p_ss). */
     dealii::TrilinosWrappers::MPI::Vector packed_solid_fraction;
@@ -157,6 +174,8 @@ namespace dilatant
       double                                                        relaxed) const;
 
     double uniform_plastic_fraction = 0;
+    /** The cap of phi_pl (the law's phi_rcp), for the expected change. */
+    double random_close_packing = 1;
     /** Unit gravity of the last update_surface_packing(), for the p_ss cap. */
     dealii::Tensor<1, dim> surface_down;
   };
