@@ -62,11 +62,8 @@ namespace dilatant
     // through the bulk viscosity: p_c depends on phi - phi_pl, so the
     // flow dilates the packing as its phi_pl falls instead of one step
     // later, and the step need not resolve the fall of phi_pl in p_c.
-    const double p_c_change =
-      std::max(physics::contact_pressure_plastic_derivative(*inputs.law, k.phi, k.phi_pl) *
-                 k.phi_pl_change,
-               -physics::contact_pressure(*inputs.law, k.phi, k.phi_pl));
-    return physics::solid_pressure(*inputs.law, k.phi, k.phi_pl, k.p_ss, k.phi_e) + p_c_change;
+    return physics::solid_pressure(*inputs.law, k.phi, k.phi_pl, k.p_ss, k.phi_e) +
+           physics::contact_pressure_plastic_change(*inputs.law, k.phi, k.phi_pl, k.phi_pl_change);
   }
 
 

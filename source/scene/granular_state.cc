@@ -233,7 +233,6 @@ namespace dilatant
       {
         next_pl.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
         next_rate.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
-        random_close_packing = law.random_close_packing;
       }
     if (shear_induced_pressure)
       next_ss.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());

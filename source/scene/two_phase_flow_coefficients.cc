@@ -56,7 +56,7 @@ namespace dilatant
               // Passes after the first read phi_pl of the end of the step.
               const double change =
                 state.previous_pass == nullptr ?
-                  state.granular->expected_plastic_change(i, state.step_size) :
+                  state.granular->expected_plastic_change(*state.rheology, i, state.step_size) :
                   0.;
               return CellPacking{phi,
                                  state.granular->plastic_fraction(i),

@@ -47,6 +47,15 @@ main()
   for (const double phi : {0.57, 0.6, 0.63})
     std::cout << "d p_c / d phi_pl, phi " << phi << ", phi_pl 0.58: "
               << contact_pressure_plastic_derivative(r, phi, 0.58) << " Pa\n";
+  // Its first-order change of p_c, at most -p_c: phi 0.6, phi_pl 0.58
+  //   (p_c 81920 Pa): phi_pl -1e-3 (dilating): +12288 Pa; +1e-3: -12288 Pa;
+  //   +1e-2: -122880 -> floored at -81920 Pa (contacts lost); phi 0.57
+  //   (no contacts): 0.
+  for (const double change : {-1e-3, 1e-3, 1e-2})
+    std::cout << "p_c change by phi_pl change " << change << ", phi 0.6: "
+              << contact_pressure_plastic_change(r, 0.6, 0.58, change) << " Pa\n";
+  std::cout << "p_c change by phi_pl change -1e-3, phi 0.57: "
+            << 0. + contact_pressure_plastic_change(r, 0.57, 0.58, -1e-3) << " Pa\n"; // +0, not -0
   // Continuity of the C1 extension at phi*: across [phi* - 1e-12, phi* +
   // 1e-12] p_c changes by slope * 2e-12 = 4.4e0 Pa, 2.15e-9 of p_c: no jump.
   std::cout << "contact pressure jump at phi*: "

@@ -166,6 +166,21 @@ namespace dilatant
     }
 
     /**
+     * The change of p_c by a change @p phi_pl_change of phi_pl at fixed phi,
+     * to first order, (d p_c/d phi_pl) phi_pl_change, but no more negative
+     * than -p_c: a compacting packing loses its contacts, not more (Pa).
+     */
+    inline double
+    contact_pressure_plastic_change(const GranularRheology &r,
+                                    const double            phi,
+                                    const double            phi_pl,
+                                    const double            phi_pl_change)
+    {
+      return std::max(contact_pressure_plastic_derivative(r, phi, phi_pl) * phi_pl_change,
+                      -contact_pressure(r, phi, phi_pl));
+    }
+
+    /**
      * Viscous number I_v = rho_f nu_f |S| / max(p_s, p_floor), with
      * @p fluid_dynamic_viscosity = rho_f nu_f (Pa s) and |S| the shear rate.
      */

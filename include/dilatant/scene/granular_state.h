@@ -123,17 +123,18 @@ namespace dilatant
 
     /**
      * The change of phi_pl of a cell over a step of @p dt at its last
-     * rate delta |S| (0 before the first step and without dilatancy).
+     * rate delta |S| (physics::evolved_plastic_fraction; 0 before the first
+     * step and without dilatancy).
      */
     double
-    expected_plastic_change(const dealii::types::global_dof_index i, const double dt) const
+    expected_plastic_change(const physics::GranularRheology      &law,
+                            const dealii::types::global_dof_index i,
+                            const double                          dt) const
     {
       if (!dilatancy || plastic_rate.size() == 0)
         return 0.;
-      const double phi_pl_now = phi_pl[i];
-      return std::min(phi_pl_now * std::exp(-double(plastic_rate[i]) * dt),
-                      std::max(phi_pl_now, random_close_packing)) -
-             phi_pl_now;
+      const double now = phi_pl[i];
+      return physics::evolved_plastic_fraction(law, now, plastic_rate[i], 1., dt) - now;
     }
 
     /** p_ss of a cell. */
@@ -174,8 +175,6 @@ namespace dilatant
       double                                                        relaxed) const;
 
     double uniform_plastic_fraction = 0;
-    /** The cap of phi_pl (the law's phi_rcp), for the expected change. */
-    double random_close_packing = 1;
     /** Unit gravity of the last update_surface_packing(), for the p_ss cap. */
     dealii::Tensor<1, dim> surface_down;
   };
