@@ -62,8 +62,12 @@ namespace dilatant
     // through the bulk viscosity: p_c depends on phi - phi_pl, so the
     // flow dilates the packing as its phi_pl falls instead of one step
     // later, and the step need not resolve the fall of phi_pl in p_c.
-    return physics::solid_pressure(*inputs.law, k.phi, k.phi_pl, k.p_ss, k.phi_e) +
-           physics::contact_pressure_plastic_change(*inputs.law, k.phi, k.phi_pl, k.phi_pl_change);
+    // A surface cell resting on a support carries at least the weight of
+    // its own grains ('Surface cell support = own weight').
+    return std::max(physics::solid_pressure(*inputs.law, k.phi, k.phi_pl, k.p_ss, k.phi_e) +
+                      physics::contact_pressure_plastic_change(
+                        *inputs.law, k.phi, k.phi_pl, k.phi_pl_change),
+                    k.p_rest);
   }
 
 

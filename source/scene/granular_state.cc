@@ -53,6 +53,59 @@ namespace dilatant
     const PackingSurfaceOptions surface = PackingSurfaceOptions::parse_parameters(prm);
     packed_surface_cells                = surface.packed_cells;
     surface_cap                         = surface.pressure_cap;
+    resting_weight                      = surface.resting_weight;
+  }
+
+
+
+  template <int dim>
+  void
+  GranularState<dim>::update_resting_pressure(const TransportSystem<dim>      &transport,
+                                              const Tensor<1, dim>            &gravity,
+                                              const double                     density_difference,
+                                              const physics::GranularRheology &law)
+  {
+    if (!resting_weight || gravity.norm() == 0)
+      return;
+    const auto &dofs = transport.get_dof_handler();
+    const auto &phi  = transport.solid_fraction();
+    TrilinosWrappers::MPI::Vector pressure(dofs.locally_owned_dofs(), dofs.get_communicator());
+    const auto value = [&](const auto &cell) { return std::max(cell_value(phi, cell), 0.); };
+    const Tensor<1, dim> unit_down = gravity / gravity.norm();
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const double phi_K = value(cell);
+          const auto   i     = cell_dof(cell);
+          pressure[i]        = 0;
+          const auto faces   = faces_below_and_above(cell, unit_down);
+          if (phi_K <= 0 || faces[0] < 0)
+            continue;
+          // The support: a wall, or a neighbour whose grains touch.
+          const auto below     = cell_across(cell, faces[0]);
+          const bool supported =
+            below.state() != IteratorState::valid ?
+              true :
+              !below->has_children() &&
+                physics::contact_pressure(law, value(below), plastic_fraction(cell_dof(below))) > 0;
+          if (!supported)
+            continue;
+          // No neighbour above (the domain's top, a refined neighbour)
+          // counts as clear fluid.
+          const double phi_above = values_below_and_above(cell, unit_down, value)[1];
+          const double share =
+            partial_cell_surface_share(std::max(phi_above, 0.), phi_K);
+          // The weight per height along the face normal below (g cos theta
+          // on a tilted bed).
+          const Tensor<1, dim> half = cell->face(faces[0])->center() - cell->center();
+          const double weight = density_difference * std::abs(gravity * unit_down) *
+                                std::abs(unit_down * half) / half.norm();
+          pressure[i] = resting_surface_pressure(phi_K, share, weight, 2 * half.norm());
+        }
+    pressure.compress(VectorOperation::insert);
+    // The layout of the present mesh (it may have been adapted).
+    resting_solid_pressure = transport.make_field(0.);
+    resting_solid_pressure = pressure;
   }
 
 
@@ -259,7 +312,8 @@ namespace dilatant
             law,
             fluid_dynamic_viscosity,
             shear_rate,
-            physics::packing_solid_pressure(law, phi_K, phi_pl, shear_pressure(i), phi_e));
+            std::max(physics::packing_solid_pressure(law, phi_K, phi_pl, shear_pressure(i), phi_e),
+                     resting_pressure(i)));
           // Below the network fraction both fields only move with the
           // grains (see 'Granular network solid fraction'); p_ss is 0 also
           // in a trace of grains above a packing (fill below the threshold).

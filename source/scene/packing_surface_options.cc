@@ -114,6 +114,25 @@ namespace dilatant
                         "avalanche scene uses it (doc/model.md, 'Transport of "
                         "phi').");
 
+      prm.declare_entry("Surface cell support",
+                        "contacts",
+                        Patterns::Selection("contacts|own weight"),
+                        "With 'Two-phase flow/Solid pressure = contact pressure': "
+                        "the solid pressure of a cell at the surface of a "
+                        "packing that rests on grains in contact or on a wall "
+                        "(the face neighbour most nearly below it along "
+                        "gravity). 'contacts': the contact pressure of its "
+                        "mean phi, 0 once phi < phi_pl, so its grains have "
+                        "no friction and spread as a suspension. 'own "
+                        "weight': at least s phi (rho_s - rho_f) g h / 2, "
+                        "the weight above its centre of its grains spread "
+                        "over its height h, in its surface share s = "
+                        "clamp(1 - phi_above/phi, 0, 1): its grains rest on "
+                        "the support, with friction. Needs 'Cell pressure "
+                        "gradient = linear profile', which reads a "
+                        "neighbour with little pressure continuously. The "
+                        "Rondon scenes use it (doc/validation/rondon.md).");
+
       prm.declare_entry("Outflow onset fill",
                         "0.9",
                         Patterns::Double(0., 0.999),
@@ -132,6 +151,7 @@ namespace dilatant
     PackingSurfaceOptions options;
     prm.enter_subsection("Packing surface");
     options.packed_cells = prm.get("Cell closures") == "packed part";
+    options.resting_weight = prm.get("Surface cell support") == "own weight";
     const std::string cap = prm.get("Cell pressure cap");
     options.pressure_cap  = cap == "linear profile" ? SurfaceCap::linear_profile :
                             cap == "cell weight"    ? SurfaceCap::cell_weight :
@@ -146,6 +166,12 @@ namespace dilatant
                   prm.get("Cell fill threshold"),
                   "it must be > 0");
     options.linear_pressure_gradient = prm.get("Cell pressure gradient") == "linear profile";
+    require_entry(!options.resting_weight || options.linear_pressure_gradient,
+                  "Packing surface/Surface cell support",
+                  prm.get("Surface cell support"),
+                  "needs 'Packing surface/Cell pressure gradient = linear profile' (with "
+                  "'face distance' a trace of grains above a packing would switch its "
+                  "gradient to the centre difference)");
     options.sharp_transport          = prm.get("Transport") == "sharp surface";
     options.outflow_onset_fill       = prm.get_double("Outflow onset fill");
     prm.leave_subsection();

@@ -62,7 +62,8 @@ namespace dilatant
                                  state.granular->plastic_fraction(i),
                                  state.granular->shear_pressure(i),
                                  state.granular->packed_fraction(i, phi),
-                                 change};
+                                 change,
+                                 state.granular->resting_pressure(i)};
             };
             inputs.flow_dofs               = state.flow_dofs;
             inputs.iterate                 = state.iterate;

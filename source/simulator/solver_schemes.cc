@@ -21,6 +21,10 @@ namespace dilatant
 
     // The packed reading of the surface cells, from the phi the flow uses.
     granular.update_surface_packing(transport_system, two_phase_flow.gravity_vector());
+    granular.update_resting_pressure(transport_system,
+                                     two_phase_flow.gravity_vector(),
+                                     two_phase_flow.solid_density - two_phase_flow.fluid_density,
+                                     rheology.law);
     typename TwoPhaseFlow<dim>::State state;
     state.solid_fraction_dofs = &transport_system.get_dof_handler();
     state.solid_fraction      = &transport_system.solid_fraction();
@@ -159,6 +163,10 @@ namespace dilatant
                                format_number(transport.courant_number) + " (above 1)");
     granular.advect(transport_system, solid_fluxes, step_size);
     granular.update_surface_packing(transport_system, two_phase_flow.gravity_vector());
+    granular.update_resting_pressure(transport_system,
+                                     two_phase_flow.gravity_vector(),
+                                     two_phase_flow.solid_density - two_phase_flow.fluid_density,
+                                     rheology.law);
     granular_sources = granular.apply_sources(transport_system,
                                               flow_dofs,
                                               new_flow,

@@ -97,4 +97,20 @@ main()
     std::cout << "inside a packing: 1 - share = "
               << 1 - surface_outflow_share(0.56, phi_e, 0.559, 0.9) << '\n';
   }
+  // A surface cell resting on a support carries its own grains' weight
+  // above its centre: phi 0.2 under clear fluid (s = 1) in a 1 cm cell of
+  // Rondon grains, W = (2500 - 1010) 9.81 = 14616.9 Pa/m:
+  // 0.5 x 0.2 x 14616.9 x 0.01 = 14.6169 Pa; half covered (s = 0.5)
+  // 7.30845 Pa; an empty cell 0. At the top row of a column at rest
+  // (phi 0.61, 1.05 cm) it is the lithostatic p_c at its centre,
+  // 0.5 x 0.61 x 14616.9 x 0.0105 = 46.8106 Pa.
+  {
+    const double W = (2500. - 1010.) * 9.81;
+    std::cout << "resting surface pressure, phi 0.2, 1 cm, s 1: "
+              << resting_surface_pressure(0.2, 1, W, 0.01)
+              << ", s 0.5: " << resting_surface_pressure(0.2, 0.5, W, 0.01)
+              << ", empty: " << resting_surface_pressure(0, 1, W, 0.01)
+              << ", top row phi 0.61, 1.05 cm: "
+              << resting_surface_pressure(0.61, 1, W, 0.0105) << '\n';
+  }
 }

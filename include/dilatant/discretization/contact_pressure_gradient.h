@@ -23,6 +23,9 @@ namespace dilatant
     /** The change of phi_pl expected over the step at the cell's last
      *  dilatancy rate (0 in coupling passes after the first). */
     double phi_pl_change = 0;
+    /** The least solid pressure of a cell resting on a support (Pa;
+     *  'Packing surface/Surface cell support = own weight', else 0). */
+    double p_rest = 0;
   };
 
   /**

@@ -58,6 +58,22 @@ namespace dilatant
   }
 
   /**
+   * The solid pressure of a surface cell that rests on a support, with
+   * 'Packing surface/Surface cell support = own weight': the weight above
+   * its centre of its grains spread over its height @p height, in its
+   * surface share @p share: share phi W h / 2, W = (rho_s - rho_f) g along
+   * gravity (@p buoyant_weight, Pa/m).
+   */
+  inline double
+  resting_surface_pressure(const double phi,
+                           const double share,
+                           const double buoyant_weight,
+                           const double height)
+  {
+    return phi > 0 ? 0.5 * share * phi * buoyant_weight * height : 0.;
+  }
+
+  /**
    * The share of the packing's gradient in the gradient of a partial cell
    * of solid fraction @p phi whose neighbour beyond it, away from the
    * packing, holds @p phi_beyond: 1 - phi_beyond/phi clamped to [0, 1]; 1

@@ -76,6 +76,29 @@ namespace dilatant
     update_surface_packing(const TransportSystem<dim>   &transport,
                            const dealii::Tensor<1, dim> &down);
 
+    /**
+     * 'Packing surface/Surface cell support = own weight': the least solid
+     * pressure of every cell (resting_surface_pressure) from the current
+     * phi of @p transport, where the face neighbour most nearly below it
+     * along @p gravity is a wall or has contacts (p_c > 0), with buoyant
+     * weight @p density_difference |g|. Called with update_surface_packing().
+     */
+    void
+    update_resting_pressure(const TransportSystem<dim>      &transport,
+                            const dealii::Tensor<1, dim>    &gravity,
+                            const double                     density_difference,
+                            const physics::GranularRheology &law);
+
+    /** The least solid pressure of a cell from update_resting_pressure() (Pa). */
+    double
+    resting_pressure(const dealii::types::global_dof_index i) const
+    {
+      return resting_solid_pressure.size() == 0 ? 0. : double(resting_solid_pressure[i]);
+    }
+
+    /** 'Packing surface/Surface cell support = own weight'. */
+    bool resting_weight = false;
+
     /** phi_e of a cell with solid fraction @p phi (its DoF index @p i). */
     double
     packed_fraction(const dealii::types::global_dof_index i, const double phi) const
@@ -149,6 +172,8 @@ namespace dilatant
     /** delta |S| of each cell's last source update (1/s; with phi_pl). */
     dealii::TrilinosWrappers::MPI::Vector plastic_rate;
     dealii::TrilinosWrappers::MPI::Vector p_ss;
+    /** Per cell (ghosted; empty unless 'own weight'): see resting_pressure(). */
+    dealii::TrilinosWrappers::MPI::Vector resting_solid_pressure;
     /** phi_e per cell (ghosted; empty unless 'packed part' with p_ss). */
     dealii::TrilinosWrappers::MPI::Vector packed_solid_fraction;
     /**

@@ -34,6 +34,8 @@ namespace dilatant
     bool linear_pressure_gradient = false;
     /** 'Transport = sharp surface' (else 'upwind'). */
     bool sharp_transport = false;
+    /** 'Surface cell support = own weight' (else 'contacts'). */
+    bool resting_weight = false;
     /** 'Outflow onset fill'. */
     double outflow_onset_fill = 0.9;
   };
