@@ -84,10 +84,9 @@ namespace dilatant
           // The support: a wall, or a neighbour whose grains touch.
           const auto below     = cell_across(cell, faces[0]);
           const bool supported =
-            below.state() != IteratorState::valid ?
-              true :
-              !below->has_children() &&
-                physics::contact_pressure(law, value(below), plastic_fraction(cell_dof(below))) > 0;
+            below.state() != IteratorState::valid ||
+            (!below->has_children() &&
+             physics::contact_pressure(law, value(below), plastic_fraction(cell_dof(below))) > 0);
           if (!supported)
             continue;
           // No neighbour above (the domain's top, a refined neighbour)
@@ -98,7 +97,7 @@ namespace dilatant
           // The weight per height along the face normal below (g cos theta
           // on a tilted bed).
           const Tensor<1, dim> half = cell->face(faces[0])->center() - cell->center();
-          const double weight = density_difference * std::abs(gravity * unit_down) *
+          const double weight = density_difference * gravity.norm() *
                                 std::abs(unit_down * half) / half.norm();
           pressure[i] = resting_surface_pressure(phi_K, share, weight, 2 * half.norm());
         }
