@@ -21,9 +21,14 @@ namespace dilatant
     template <int dim>
     struct CellAssembly
     {
-      CellAssembly(const FiniteElement<dim> &fe, const Quadrature<dim> &quadrature)
+      CellAssembly(const FiniteElement<dim>                       &fe,
+                   const std::array<std::vector<unsigned int>, 3> &shape_functions_of_block,
+                   const Quadrature<dim>                          &quadrature)
         : n_q(quadrature.size())
         , n_dofs(fe.n_dofs_per_cell())
+        , solid_dofs(shape_functions_of_block[0])
+        , fluid_dofs(shape_functions_of_block[1])
+        , pressure_dofs(shape_functions_of_block[2])
         , face_quadrature(3)
         , fe_values(fe,
                     quadrature,
@@ -40,10 +45,12 @@ namespace dilatant
         , face_phi(face_quadrature.size())
         , matrix(n_dofs, n_dofs)
         , preconditioner(n_dofs, n_dofs)
-        , neighbor_matrix(n_dofs, n_dofs)
+        , neighbor_matrix(solid_dofs.size(), solid_dofs.size())
         , rhs(n_dofs)
         , dof_indices(n_dofs)
         , neighbor_dof_indices(n_dofs)
+        , solid_rows(neighbor_matrix.m())
+        , solid_neighbor(neighbor_matrix.m())
         , v_s(n_dofs)
         , v_f(n_dofs)
         , e_s(n_dofs)
@@ -65,6 +72,8 @@ namespace dilatant
       }
 
       const unsigned int n_q, n_dofs;
+      // The local shape functions of each block.
+      const std::vector<unsigned int> &solid_dofs, &fluid_dofs, &pressure_dofs;
       const QGauss<dim - 1> face_quadrature;
       FEValues<dim>         fe_values;
       FEFaceValues<dim>     fe_face_values;
@@ -76,6 +85,8 @@ namespace dilatant
       FullMatrix<double>                   matrix, preconditioner, neighbor_matrix;
       Vector<double>                       rhs;
       std::vector<types::global_dof_index> dof_indices, neighbor_dof_indices;
+      // The solid entries of the two: rows and columns of neighbor_matrix.
+      std::vector<types::global_dof_index> solid_rows, solid_neighbor;
 
       // Shape function values at one quadrature point.
       std::vector<Tensor<1, dim>>          v_s, v_f;
@@ -179,54 +190,96 @@ namespace dilatant
 
           const double tangent = add_newton_right_hand_side(a, k, JxW);
 
-          for (unsigned int i = 0; i < a.n_dofs; ++i)
+          // Each shape function has one block (solid, fluid, pressure), so
+          // only the pairs of blocks the equations couple are computed; a
+          // pair of velocity functions holds the same sum as the full
+          // expression would, whose other terms vanish exactly.
+          // Solid-solid: 2 eta S(u):grad v = 2 eta (e(u):e(v) - div u div v / 3),
+          // inertia, drag, Picard convection (a.grad) u . v, Newton.
+          const auto solid_pair = [&](const unsigned int i, const unsigned int j) {
+            const double viscous =
+              2 * eta_s * (a.e_s[j] * a.e_s[i] - a.div_s[j] * a.div_s[i] / 3);
+            const double convection =
+              c.advection ? (a.grad_v_s[j] * c.solid_advection[k]) * a.v_s[i] : 0.;
+            return viscous + m_s * (a.v_s[j] * a.v_s[i]) + beta * (a.v_s[j] * a.v_s[i]) +
+                   convection;
+          };
+          const auto fluid_pair = [&](const unsigned int i, const unsigned int j) {
+            const double viscous =
+              2 * eta_f * (a.e_f[j] * a.e_f[i] - a.div_f[j] * a.div_f[i] / 3);
+            const double convection =
+              c.advection ? (a.grad_v_f[j] * c.fluid_advection[k]) * a.v_f[i] : 0.;
+            return viscous + m_f * (a.v_f[j] * a.v_f[i]) + beta * (a.v_f[j] * a.v_f[i]) +
+                   convection;
+          };
+          // The drag between the phases; phi grad p . v_s + (1-phi) grad p . v_f
+          // and its adjoint, the mixture continuity -q div(phi u_s + (1-phi) u_f)
+          // integrated by parts (boundary term: add_continuity_boundary_terms).
+          const auto drag_pair = [&](const unsigned int i, const unsigned int j) {
+            return -beta * (a.v_s[i] * a.v_f[j]);
+          };
+          const auto add = [&](const unsigned int i, const unsigned int j, const double value) {
+            a.matrix(i, j) += value * JxW;
+          };
+          for (const unsigned int i : a.solid_dofs)
             {
-              for (unsigned int j = 0; j < a.n_dofs; ++j)
+              for (const unsigned int j : a.solid_dofs)
                 {
-                  // 2 eta S(u):grad v = 2 eta (e(u):e(v) - div u div v / 3)
-                  const double viscous =
-                    2 * eta_s * (a.e_s[j] * a.e_s[i] - a.div_s[j] * a.div_s[i] / 3) +
-                    2 * eta_f * (a.e_f[j] * a.e_f[i] - a.div_f[j] * a.div_f[i] / 3);
-                  const double inertia =
-                    m_s * (a.v_s[j] * a.v_s[i]) + m_f * (a.v_f[j] * a.v_f[i]);
-                  const double drag =
-                    beta * ((a.v_s[j] - a.v_f[j]) * (a.v_s[i] - a.v_f[i]));
-                  // phi grad p . v_s + (1-phi) grad p . v_f ...
-                  const double pressure_gradient =
-                    a.grad_q[j] * (phi * a.v_s[i] + (1 - phi) * a.v_f[i]);
-                  // ... and its adjoint, the mixture continuity
-                  // -q div(phi u_s + (1-phi) u_f) integrated by parts
-                  // (boundary term: add_continuity_boundary_terms).
-                  const double continuity =
-                    a.grad_q[i] * (phi * a.v_s[j] + (1 - phi) * a.v_f[j]);
-                  // Picard convection (a.grad) u . v of each phase.
-                  const double convection =
-                    c.advection ? (a.grad_v_s[j] * c.solid_advection[k]) * a.v_s[i] +
-                                    (a.grad_v_f[j] * c.fluid_advection[k]) * a.v_f[i] :
-                                  0.;
-                  const double newton =
-                    tangent != 0 ?
-                      tangent * a.newton_projection[j] * a.newton_projection[i] :
-                      0.;
-                  a.matrix(i, j) += (viscous + inertia + drag + pressure_gradient +
-                                     continuity + convection + newton) *
-                                    JxW;
+                  const double value = solid_pair(i, j);
+                  add(i, j, tangent != 0 ? value + tangent * a.newton_projection[j] *
+                                                     a.newton_projection[i] :
+                                           value);
+                  if (block_preconditioner)
+                    a.preconditioner(i, j) += value * JxW;
+                }
+              for (const unsigned int j : a.fluid_dofs)
+                {
+                  add(i, j, drag_pair(i, j));
+                  add(j, i, drag_pair(i, j));
                   if (block_preconditioner)
                     {
-                      const double darcy =
-                        (1 - phi) * (1 - phi) / (beta + (eta_s + eta_f) / (h * h));
-                      const double mass =
-                        phi * phi / eta_s + (1 - phi) * (1 - phi) / eta_f;
-                      a.preconditioner(i, j) +=
-                        (viscous + inertia + drag + convection + mass * a.q[j] * a.q[i] +
-                         darcy * (a.grad_q[j] * a.grad_q[i])) *
-                        JxW;
+                      a.preconditioner(i, j) += drag_pair(i, j) * JxW;
+                      a.preconditioner(j, i) += drag_pair(i, j) * JxW;
                     }
                 }
-              a.rhs(i) += (c.solid_force[k] * a.v_s[i] + c.fluid_force[k] * a.v_f[i] -
-                           c.mass_source[k] * a.q[i]) *
-                          JxW;
+              for (const unsigned int j : a.pressure_dofs)
+                {
+                  const double coupling = a.grad_q[j] * (phi * a.v_s[i]);
+                  add(i, j, coupling);
+                  add(j, i, coupling);
+                }
             }
+          for (const unsigned int i : a.fluid_dofs)
+            {
+              for (const unsigned int j : a.fluid_dofs)
+                {
+                  const double value = fluid_pair(i, j);
+                  add(i, j, value);
+                  if (block_preconditioner)
+                    a.preconditioner(i, j) += value * JxW;
+                }
+              for (const unsigned int j : a.pressure_dofs)
+                {
+                  const double coupling = a.grad_q[j] * ((1 - phi) * a.v_f[i]);
+                  add(i, j, coupling);
+                  add(j, i, coupling);
+                }
+            }
+          if (block_preconditioner)
+            {
+              // Pressure block of the preconditioner: a mass matrix and a
+              // Darcy Laplacian.
+              const double darcy = (1 - phi) * (1 - phi) / (beta + (eta_s + eta_f) / (h * h));
+              const double mass  = phi * phi / eta_s + (1 - phi) * (1 - phi) / eta_f;
+              for (const unsigned int i : a.pressure_dofs)
+                for (const unsigned int j : a.pressure_dofs)
+                  a.preconditioner(i, j) +=
+                    (mass * a.q[j] * a.q[i] + darcy * (a.grad_q[j] * a.grad_q[i])) * JxW;
+            }
+          for (unsigned int i = 0; i < a.n_dofs; ++i)
+            a.rhs(i) += (c.solid_force[k] * a.v_s[i] + c.fluid_force[k] * a.v_f[i] -
+                         c.mass_source[k] * a.q[i]) *
+                        JxW;
         }
     }
 
@@ -339,8 +392,8 @@ namespace dilatant
 
     /**
      * The neighbours' implicit change in the cell's reconstructed gradient:
-     * a block coupling the cell's rows to each neighbour's solid DoFs,
-     * written to @p matrix directly.
+     * a block coupling the cell's solid rows to each neighbour's solid
+     * DoFs, written to @p matrix directly.
      */
     template <int dim, typename Cell, typename Matrix>
     void
@@ -359,23 +412,31 @@ namespace dilatant
               cell->neighbor(face.face_no) :
               cell->neighbor_child_on_subface(face.face_no, face.subface_no);
           a.fe_neighbor_values.reinit(neighbor);
+          const unsigned int n_solid = a.solid_dofs.size();
           std::fill(a.neighbor_flux.begin(), a.neighbor_flux.end(), 0.);
           for (unsigned int k = 0; k < a.n_q; ++k)
-            for (unsigned int j = 0; j < a.n_dofs; ++j)
-              a.neighbor_flux[j] += a.fe_neighbor_values[a.solid].divergence(j, k) *
-                                    a.fe_neighbor_values.JxW(k);
+            for (unsigned int c = 0; c < n_solid; ++c)
+              a.neighbor_flux[c] +=
+                a.fe_neighbor_values[a.solid].divergence(a.solid_dofs[c], k) *
+                a.fe_neighbor_values.JxW(k);
           const double zeta_L = face.neighbor_bulk_viscosity / neighbor->measure();
-          for (unsigned int i = 0; i < a.n_dofs; ++i)
+          for (unsigned int r = 0; r < n_solid; ++r)
             {
-              const double row = -zeta_L * (a.non_flux_part[i] * face.gradient_weight);
-              for (unsigned int j = 0; j < a.n_dofs; ++j)
-                a.neighbor_matrix(i, j) = row * a.neighbor_flux[j];
+              const double row = -zeta_L * (a.non_flux_part[a.solid_dofs[r]] *
+                                            face.gradient_weight);
+              for (unsigned int c = 0; c < n_solid; ++c)
+                a.neighbor_matrix(r, c) = row * a.neighbor_flux[c];
             }
           cell->get_dof_indices(a.dof_indices);
           neighbor->get_dof_indices(a.neighbor_dof_indices);
+          for (unsigned int c = 0; c < n_solid; ++c)
+            {
+              a.solid_rows[c]     = a.dof_indices[a.solid_dofs[c]];
+              a.solid_neighbor[c] = a.neighbor_dof_indices[a.solid_dofs[c]];
+            }
           constraints.distribute_local_to_global(a.neighbor_matrix,
-                                                 a.dof_indices,
-                                                 a.neighbor_dof_indices,
+                                                 a.solid_rows,
+                                                 a.solid_neighbor,
                                                  matrix);
         }
     }
@@ -441,7 +502,7 @@ namespace dilatant
         preconditioner_matrix = 0;
       }
 
-    CellAssembly<dim> a(fe, FlowSystem<dim>::quadrature());
+    CellAssembly<dim> a(fe, shape_functions_of_block, FlowSystem<dim>::quadrature());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {

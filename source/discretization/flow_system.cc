@@ -18,7 +18,16 @@ namespace dilatant
     const parallel::distributed::Triangulation<dim> &triangulation)
     : fe(FE_Q<dim>(2), dim, FE_Q<dim>(2), dim, FE_Q<dim>(1), 1)
     , dof_handler(triangulation)
-  {}
+  {
+    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+      {
+        const unsigned int component = fe.system_to_component_index(i).first;
+        shape_functions_of_block[component < dim     ? solid_velocity :
+                                 component < 2 * dim ? fluid_velocity :
+                                                       pore_pressure]
+          .push_back(i);
+      }
+  }
 
 
 
@@ -78,24 +87,31 @@ namespace dilatant
                                     Utilities::MPI::this_mpi_process(comm));
     if (contact_pressure_coupling)
       {
-        // The reconstructed contact-pressure gradient couples the rows of
-        // a cell to the DoFs of its face neighbours (interior faces, each
-        // finer cell across a face that meets finer cells, as in
-        // assemble()); through the constraints, e.g. periodic ones, this
+        // The reconstructed contact-pressure gradient couples the solid
+        // rows of a cell to the solid DoFs of its face neighbours (interior
+        // faces, each finer cell across a face that meets finer cells, as
+        // in assemble()); through the constraints, e.g. periodic ones, this
         // reaches beyond face neighbours, so the pattern is built the way
-        // the matrix is assembled.
-        std::vector<types::global_dof_index> own(fe.n_dofs_per_cell()),
-          other(fe.n_dofs_per_cell());
+        // the matrix is assembled. Only the solid blocks: every further
+        // entry would be an explicit zero that MUMPS factorises as fill.
+        const std::vector<unsigned int> &solid = shape_functions_of_block[solid_velocity];
+        std::vector<types::global_dof_index> all(fe.n_dofs_per_cell()), own(solid.size()),
+          other(solid.size());
+        const auto solid_dofs = [&](const auto &c, auto &indices) {
+          c->get_dof_indices(all);
+          for (unsigned int k = 0; k < indices.size(); ++k)
+            indices[k] = all[solid[k]];
+        };
         for (const auto &cell : dof_handler.active_cell_iterators())
           if (cell->is_locally_owned())
             {
-              cell->get_dof_indices(own);
+              solid_dofs(cell, own);
               for (const unsigned int f : cell->face_indices())
                 if (!cell->at_boundary(f))
                   {
                     for (const auto &neighbour : cells_across(cell, f))
                       {
-                        neighbour->get_dof_indices(other);
+                        solid_dofs(neighbour, other);
                         constraints.add_entries_local_to_global(own, other, sparsity, false);
                       }
                   }

@@ -13,6 +13,7 @@
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -181,6 +182,10 @@ namespace dilatant
   private:
     bool                                         contact_pressure_coupling = false;
     dealii::FESystem<dim>                        fe;
+    // Local indices of a cell's shape functions, by block: the assembly
+    // couples only the blocks the equations couple (the neighbours'
+    // contact-pressure blocks: solid rows and columns only).
+    std::array<std::vector<unsigned int>, 3>     shape_functions_of_block;
     dealii::DoFHandler<dim>                      dof_handler;
     std::vector<dealii::types::global_dof_index> n_dofs_per_block;
     dealii::IndexSet                             owned_dofs;
