@@ -167,6 +167,21 @@ namespace dilatant
 
 
 
+    /** One phase's shape function values at a point, with its coefficients. */
+    template <int dim>
+    struct PhaseShapes
+    {
+      const std::vector<Tensor<1, dim>>          &v;
+      const std::vector<SymmetricTensor<2, dim>> &e;
+      const std::vector<double>                  &div;
+      const std::vector<Tensor<2, dim>>          &grad_v;
+      const double                                eta, m;
+      // The advecting velocity of Picard convection, or none.
+      const Tensor<1, dim> *advection;
+    };
+
+
+
     /**
      * The terms of the two momentum equations and of the continuity at the
      * quadrature points of the cell (h: its width, for the preconditioner).
@@ -194,24 +209,20 @@ namespace dilatant
           // only the pairs of blocks the equations couple are computed; a
           // pair of velocity functions holds the same sum as the full
           // expression would, whose other terms vanish exactly.
-          // Solid-solid: 2 eta S(u):grad v = 2 eta (e(u):e(v) - div u div v / 3),
-          // inertia, drag, Picard convection (a.grad) u . v, Newton.
-          const auto solid_pair = [&](const unsigned int i, const unsigned int j) {
-            const double viscous =
-              2 * eta_s * (a.e_s[j] * a.e_s[i] - a.div_s[j] * a.div_s[i] / 3);
-            const double convection =
-              c.advection ? (a.grad_v_s[j] * c.solid_advection[k]) * a.v_s[i] : 0.;
-            return viscous + m_s * (a.v_s[j] * a.v_s[i]) + beta * (a.v_s[j] * a.v_s[i]) +
-                   convection;
-          };
-          const auto fluid_pair = [&](const unsigned int i, const unsigned int j) {
-            const double viscous =
-              2 * eta_f * (a.e_f[j] * a.e_f[i] - a.div_f[j] * a.div_f[i] / 3);
-            const double convection =
-              c.advection ? (a.grad_v_f[j] * c.fluid_advection[k]) * a.v_f[i] : 0.;
-            return viscous + m_f * (a.v_f[j] * a.v_f[i]) + beta * (a.v_f[j] * a.v_f[i]) +
-                   convection;
-          };
+          // Velocity pairs of one phase: 2 eta S(u):grad v = 2 eta (e(u):e(v)
+          // - div u div v / 3), inertia, drag, Picard convection (a.grad) u . v
+          // (solid-solid pairs add the Newton term).
+          const PhaseShapes<dim> solid{a.v_s, a.e_s, a.div_s, a.grad_v_s, eta_s, m_s,
+                                       c.advection ? &c.solid_advection[k] : nullptr};
+          const PhaseShapes<dim> fluid{a.v_f, a.e_f, a.div_f, a.grad_v_f, eta_f, m_f,
+                                       c.advection ? &c.fluid_advection[k] : nullptr};
+          const auto velocity_pair =
+            [&](const PhaseShapes<dim> &p, const unsigned int i, const unsigned int j) {
+              const double viscous = 2 * p.eta * (p.e[j] * p.e[i] - p.div[j] * p.div[i] / 3);
+              const double convection =
+                p.advection != nullptr ? (p.grad_v[j] * *p.advection) * p.v[i] : 0.;
+              return viscous + p.m * (p.v[j] * p.v[i]) + beta * (p.v[j] * p.v[i]) + convection;
+            };
           // The drag between the phases; phi grad p . v_s + (1-phi) grad p . v_f
           // and its adjoint, the mixture continuity -q div(phi u_s + (1-phi) u_f)
           // integrated by parts (boundary term: add_continuity_boundary_terms).
@@ -225,7 +236,7 @@ namespace dilatant
             {
               for (const unsigned int j : a.solid_dofs)
                 {
-                  const double value = solid_pair(i, j);
+                  const double value = velocity_pair(solid, i, j);
                   add(i, j, tangent != 0 ? value + tangent * a.newton_projection[j] *
                                                      a.newton_projection[i] :
                                            value);
@@ -253,7 +264,7 @@ namespace dilatant
             {
               for (const unsigned int j : a.fluid_dofs)
                 {
-                  const double value = fluid_pair(i, j);
+                  const double value = velocity_pair(fluid, i, j);
                   add(i, j, value);
                   if (block_preconditioner)
                     a.preconditioner(i, j) += value * JxW;
