@@ -26,9 +26,9 @@ namespace dilatant
                    const Quadrature<dim>                          &quadrature)
         : n_q(quadrature.size())
         , n_dofs(fe.n_dofs_per_cell())
-        , solid_dofs(shape_functions_of_block[0])
-        , fluid_dofs(shape_functions_of_block[1])
-        , pressure_dofs(shape_functions_of_block[2])
+        , solid_dofs(shape_functions_of_block[FlowSystem<dim>::solid_velocity])
+        , fluid_dofs(shape_functions_of_block[FlowSystem<dim>::fluid_velocity])
+        , pressure_dofs(shape_functions_of_block[FlowSystem<dim>::pore_pressure])
         , face_quadrature(3)
         , fe_values(fe,
                     quadrature,
@@ -65,7 +65,7 @@ namespace dilatant
         , pressure_weight(n_dofs)
         , solid_flux(n_dofs)
         , compaction_flux(n_dofs)
-        , neighbor_flux(n_dofs)
+        , neighbor_flux(solid_dofs.size())
         , non_flux_part(n_dofs)
       {
         c.resize(n_q);
@@ -223,9 +223,10 @@ namespace dilatant
                 p.advection != nullptr ? (p.grad_v[j] * *p.advection) * p.v[i] : 0.;
               return viscous + p.m * (p.v[j] * p.v[i]) + beta * (p.v[j] * p.v[i]) + convection;
             };
-          // The drag between the phases; phi grad p . v_s + (1-phi) grad p . v_f
-          // and its adjoint, the mixture continuity -q div(phi u_s + (1-phi) u_f)
-          // integrated by parts (boundary term: add_continuity_boundary_terms).
+          // The drag between the phases (velocity-pressure pairs below:
+          // phi grad p . v_s + (1-phi) grad p . v_f and its adjoint, the
+          // mixture continuity -q div(phi u_s + (1-phi) u_f) integrated by
+          // parts; boundary term: add_continuity_boundary_terms).
           const auto drag_pair = [&](const unsigned int i, const unsigned int j) {
             return -beta * (a.v_s[i] * a.v_f[j]);
           };
@@ -245,12 +246,13 @@ namespace dilatant
                 }
               for (const unsigned int j : a.fluid_dofs)
                 {
-                  add(i, j, drag_pair(i, j));
-                  add(j, i, drag_pair(i, j));
+                  const double drag = drag_pair(i, j);
+                  add(i, j, drag);
+                  add(j, i, drag);
                   if (block_preconditioner)
                     {
-                      a.preconditioner(i, j) += drag_pair(i, j) * JxW;
-                      a.preconditioner(j, i) += drag_pair(i, j) * JxW;
+                      a.preconditioner(i, j) += drag * JxW;
+                      a.preconditioner(j, i) += drag * JxW;
                     }
                 }
               for (const unsigned int j : a.pressure_dofs)
@@ -413,6 +415,10 @@ namespace dilatant
                                 const AffineConstraints<double> &constraints,
                                 Matrix                          &matrix)
     {
+      const unsigned int n_solid = a.solid_dofs.size();
+      cell->get_dof_indices(a.dof_indices);
+      for (unsigned int c = 0; c < n_solid; ++c)
+        a.solid_rows[c] = a.dof_indices[a.solid_dofs[c]];
       for (const auto &face : a.c.contact_neighbours)
         {
           if (!face.neighbor_in_contact || face.neighbor_bulk_viscosity == 0 ||
@@ -423,7 +429,6 @@ namespace dilatant
               cell->neighbor(face.face_no) :
               cell->neighbor_child_on_subface(face.face_no, face.subface_no);
           a.fe_neighbor_values.reinit(neighbor);
-          const unsigned int n_solid = a.solid_dofs.size();
           std::fill(a.neighbor_flux.begin(), a.neighbor_flux.end(), 0.);
           for (unsigned int k = 0; k < a.n_q; ++k)
             for (unsigned int c = 0; c < n_solid; ++c)
@@ -438,13 +443,9 @@ namespace dilatant
               for (unsigned int c = 0; c < n_solid; ++c)
                 a.neighbor_matrix(r, c) = row * a.neighbor_flux[c];
             }
-          cell->get_dof_indices(a.dof_indices);
           neighbor->get_dof_indices(a.neighbor_dof_indices);
           for (unsigned int c = 0; c < n_solid; ++c)
-            {
-              a.solid_rows[c]     = a.dof_indices[a.solid_dofs[c]];
-              a.solid_neighbor[c] = a.neighbor_dof_indices[a.solid_dofs[c]];
-            }
+            a.solid_neighbor[c] = a.neighbor_dof_indices[a.solid_dofs[c]];
           constraints.distribute_local_to_global(a.neighbor_matrix,
                                                  a.solid_rows,
                                                  a.solid_neighbor,
