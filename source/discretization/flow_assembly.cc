@@ -14,6 +14,36 @@ namespace dilatant
   namespace
   {
     /**
+     * The shape functions of the flow at one quadrature point; each belongs
+     * to one block, and the entries of the other blocks' functions stay the
+     * zeros they were made with.
+     */
+    template <int dim>
+    struct PointShapes
+    {
+      explicit PointShapes(const unsigned int n_dofs)
+        : v_s(n_dofs)
+        , v_f(n_dofs)
+        , e_s(n_dofs)
+        , e_f(n_dofs)
+        , div_s(n_dofs)
+        , div_f(n_dofs)
+        , q(n_dofs)
+        , grad_q(n_dofs)
+        , grad_v_s(n_dofs)
+        , grad_v_f(n_dofs)
+      {}
+
+      std::vector<Tensor<1, dim>>          v_s, v_f;
+      std::vector<SymmetricTensor<2, dim>> e_s, e_f;
+      std::vector<double>                  div_s, div_f, q;
+      std::vector<Tensor<1, dim>>          grad_q;
+      std::vector<Tensor<2, dim>>          grad_v_s, grad_v_f;
+    };
+
+
+
+    /**
      * What the assembly of one cell works with: the FE evaluators, the
      * coefficients, the shape functions at one quadrature point, the
      * contact pressure's per-cell integrals, and the local matrices.
@@ -51,16 +81,9 @@ namespace dilatant
         , neighbor_dof_indices(n_dofs)
         , solid_rows(neighbor_matrix.m())
         , solid_neighbor(neighbor_matrix.m())
-        , v_s(n_dofs)
-        , v_f(n_dofs)
-        , e_s(n_dofs)
-        , e_f(n_dofs)
-        , div_s(n_dofs)
-        , div_f(n_dofs)
-        , q(n_dofs)
-        , grad_q(n_dofs)
-        , grad_v_s(n_dofs)
-        , grad_v_f(n_dofs)
+        , shapes(n_q, PointShapes<dim>(n_dofs))
+        , deviatoric_stress(n_dofs)
+        , resistance(n_dofs)
         , newton_projection(n_dofs)
         , pressure_weight(n_dofs)
         , solid_flux(n_dofs)
@@ -88,12 +111,15 @@ namespace dilatant
       // The solid entries of the two: rows and columns of neighbor_matrix.
       std::vector<types::global_dof_index> solid_rows, solid_neighbor;
 
-      // Shape function values at one quadrature point.
-      std::vector<Tensor<1, dim>>          v_s, v_f;
-      std::vector<SymmetricTensor<2, dim>> e_s, e_f;
-      std::vector<double>                  div_s, div_f, q;
-      std::vector<Tensor<1, dim>>          grad_q;
-      std::vector<Tensor<2, dim>>          grad_v_s, grad_v_f;
+      // The shape functions at each quadrature point, and whether they
+      // hold the velocity gradients too (for convection).
+      std::vector<PointShapes<dim>> shapes;
+      bool                          shapes_read = false, shapes_with_gradients = false;
+      // Of each velocity shape function v_j of either phase, with that
+      // phase's coefficients: the viscous stress 2 eta dev e(v_j) and the
+      // inertia and drag (m + beta) v_j.
+      std::vector<SymmetricTensor<2, dim>> deviatoric_stress;
+      std::vector<Tensor<1, dim>>          resistance;
       // Newton: S^k : S(v_i) at the point, and int 2 (d eta_s/d p_s)
       // S^k : S(v_i) over the cell.
       std::vector<double> newton_projection, pressure_weight;
@@ -111,27 +137,47 @@ namespace dilatant
 
 
 
+    /**
+     * Reads the shape functions at every quadrature point of the cell just
+     * given to fe_values, unless it is a translation of the cell before
+     * (mostly so on our meshes): its shape functions are then the same.
+     */
     template <int dim>
     void
-    read_shape_functions(CellAssembly<dim> &a, const unsigned int k)
+    read_shape_functions(CellAssembly<dim> &a)
     {
+      const bool gradients = a.c.advection;
+      if (a.shapes_read && (a.shapes_with_gradients || !gradients) &&
+          a.fe_values.get_cell_similarity() == CellSimilarity::translation)
+        return;
       const FEValues<dim> &fv = a.fe_values;
-      for (unsigned int i = 0; i < a.n_dofs; ++i)
+      for (unsigned int k = 0; k < a.n_q; ++k)
         {
-          a.v_s[i]    = fv[a.solid].value(i, k);
-          a.v_f[i]    = fv[a.fluid].value(i, k);
-          a.e_s[i]    = fv[a.solid].symmetric_gradient(i, k);
-          a.e_f[i]    = fv[a.fluid].symmetric_gradient(i, k);
-          a.div_s[i]  = fv[a.solid].divergence(i, k);
-          a.div_f[i]  = fv[a.fluid].divergence(i, k);
-          a.q[i]      = fv[a.pressure].value(i, k);
-          a.grad_q[i] = fv[a.pressure].gradient(i, k);
-          if (a.c.advection)
+          PointShapes<dim> &s = a.shapes[k];
+          for (const unsigned int i : a.solid_dofs)
             {
-              a.grad_v_s[i] = fv[a.solid].gradient(i, k);
-              a.grad_v_f[i] = fv[a.fluid].gradient(i, k);
+              s.v_s[i]   = fv[a.solid].value(i, k);
+              s.e_s[i]   = fv[a.solid].symmetric_gradient(i, k);
+              s.div_s[i] = fv[a.solid].divergence(i, k);
+              if (gradients)
+                s.grad_v_s[i] = fv[a.solid].gradient(i, k);
+            }
+          for (const unsigned int i : a.fluid_dofs)
+            {
+              s.v_f[i]   = fv[a.fluid].value(i, k);
+              s.e_f[i]   = fv[a.fluid].symmetric_gradient(i, k);
+              s.div_f[i] = fv[a.fluid].divergence(i, k);
+              if (gradients)
+                s.grad_v_f[i] = fv[a.fluid].gradient(i, k);
+            }
+          for (const unsigned int i : a.pressure_dofs)
+            {
+              s.q[i]      = fv[a.pressure].value(i, k);
+              s.grad_q[i] = fv[a.pressure].gradient(i, k);
             }
         }
+      a.shapes_read           = true;
+      a.shapes_with_gradients = gradients;
     }
 
 
@@ -156,9 +202,10 @@ namespace dilatant
         c.contact ? c.solid_viscosity_pressure_slope[k] : 0.;
       if (!(norm > 0 && (c.solid_viscosity_slope[k] != 0 || pressure_slope != 0)))
         return 0;
+      const PointShapes<dim> &s = a.shapes[k];
       for (unsigned int i = 0; i < a.n_dofs; ++i)
         {
-          a.newton_projection[i] = e_k * a.e_s[i] - tr_k * a.div_s[i] / 3;
+          a.newton_projection[i] = e_k * s.e_s[i] - tr_k * s.div_s[i] / 3;
           a.rhs(i) += 2 * c.solid_viscosity_slope[k] * a.newton_projection[i] * JxW;
           a.pressure_weight[i] += 2 * pressure_slope * a.newton_projection[i] * JxW;
         }
@@ -167,10 +214,11 @@ namespace dilatant
 
 
 
-    /** One phase's shape function values at a point, with its coefficients. */
+    /** One phase's shape functions at a point, with its coefficients. */
     template <int dim>
     struct PhaseShapes
     {
+      const std::vector<unsigned int>            &dofs;
       const std::vector<Tensor<1, dim>>          &v;
       const std::vector<SymmetricTensor<2, dim>> &e;
       const std::vector<double>                  &div;
@@ -183,6 +231,26 @@ namespace dilatant
 
 
     /**
+     * The stress and resistance of each of the phase's shape functions
+     * (CellAssembly::deviatoric_stress, resistance), so that a pair of them
+     * costs one contraction each: 2 eta S(v_j):grad v_i = 2 eta (e(v_j) -
+     * div v_j I/3) : e(v_i).
+     */
+    template <int dim>
+    void
+    weigh_phase_shapes(CellAssembly<dim> &a, const PhaseShapes<dim> &p, const double beta)
+    {
+      for (const unsigned int j : p.dofs)
+        {
+          a.deviatoric_stress[j] =
+            2 * p.eta * (p.e[j] - (p.div[j] / 3) * unit_symmetric_tensor<dim>());
+          a.resistance[j] = (p.m + beta) * p.v[j];
+        }
+    }
+
+
+
+    /**
      * The terms of the two momentum equations and of the continuity at the
      * quadrature points of the cell (h: its width, for the preconditioner).
      */
@@ -191,9 +259,10 @@ namespace dilatant
     add_volume_terms(CellAssembly<dim> &a, const bool block_preconditioner, const double h)
     {
       const FlowCoefficients<dim> &c = a.c;
+      read_shape_functions(a);
       for (unsigned int k = 0; k < a.n_q; ++k)
         {
-          read_shape_functions(a, k);
+          const PointShapes<dim> &s = a.shapes[k];
 
           const double phi   = c.solid_fraction[k];
           const double eta_s = c.solid_viscosity[k];
@@ -212,38 +281,59 @@ namespace dilatant
           // Velocity pairs of one phase: 2 eta S(u):grad v = 2 eta (e(u):e(v)
           // - div u div v / 3), inertia, drag, Picard convection (a.grad) u . v
           // (solid-solid pairs add the Newton term).
-          const PhaseShapes<dim> solid{a.v_s, a.e_s, a.div_s, a.grad_v_s, eta_s, m_s,
+          const PhaseShapes<dim> solid{a.solid_dofs, s.v_s, s.e_s, s.div_s, s.grad_v_s,
+                                       eta_s, m_s,
                                        c.advection ? &c.solid_advection[k] : nullptr};
-          const PhaseShapes<dim> fluid{a.v_f, a.e_f, a.div_f, a.grad_v_f, eta_f, m_f,
+          const PhaseShapes<dim> fluid{a.fluid_dofs, s.v_f, s.e_f, s.div_f, s.grad_v_f,
+                                       eta_f, m_f,
                                        c.advection ? &c.fluid_advection[k] : nullptr};
+          weigh_phase_shapes(a, solid, beta);
+          weigh_phase_shapes(a, fluid, beta);
           const auto velocity_pair =
             [&](const PhaseShapes<dim> &p, const unsigned int i, const unsigned int j) {
-              const double viscous = 2 * p.eta * (p.e[j] * p.e[i] - p.div[j] * p.div[i] / 3);
               const double convection =
                 p.advection != nullptr ? (p.grad_v[j] * *p.advection) * p.v[i] : 0.;
-              return viscous + p.m * (p.v[j] * p.v[i]) + beta * (p.v[j] * p.v[i]) + convection;
+              return a.deviatoric_stress[j] * p.e[i] + a.resistance[j] * p.v[i] + convection;
             };
           // The drag between the phases (velocity-pressure pairs below:
           // phi grad p . v_s + (1-phi) grad p . v_f and its adjoint, the
           // mixture continuity -q div(phi u_s + (1-phi) u_f) integrated by
           // parts; boundary term: add_continuity_boundary_terms).
           const auto drag_pair = [&](const unsigned int i, const unsigned int j) {
-            return -beta * (a.v_s[i] * a.v_f[j]);
+            return -beta * (s.v_s[i] * s.v_f[j]);
           };
           const auto add = [&](const unsigned int i, const unsigned int j, const double value) {
             a.matrix(i, j) += value * JxW;
           };
+          // One phase's velocity block. Without convection it is symmetric:
+          // each pair is computed once and written both ways round (the
+          // Newton term is added to each entry as it is).
+          const auto add_velocity_block = [&](const PhaseShapes<dim> &p,
+                                              const double            newton_tangent) {
+            const std::vector<unsigned int> &dofs = p.dofs;
+            const bool symmetric = p.advection == nullptr;
+            const auto add_entry = [&](const unsigned int i, const unsigned int j,
+                                       const double value) {
+              add(i, j, newton_tangent != 0 ? value + newton_tangent *
+                                                       a.newton_projection[j] *
+                                                       a.newton_projection[i] :
+                                              value);
+              if (block_preconditioner)
+                a.preconditioner(i, j) += value * JxW;
+            };
+            for (unsigned int r = 0; r < dofs.size(); ++r)
+              for (unsigned int t = symmetric ? r : 0; t < dofs.size(); ++t)
+                {
+                  const double value = velocity_pair(p, dofs[r], dofs[t]);
+                  add_entry(dofs[r], dofs[t], value);
+                  if (symmetric && t != r)
+                    add_entry(dofs[t], dofs[r], value);
+                }
+          };
+          add_velocity_block(solid, tangent);
+          add_velocity_block(fluid, 0.);
           for (const unsigned int i : a.solid_dofs)
             {
-              for (const unsigned int j : a.solid_dofs)
-                {
-                  const double value = velocity_pair(solid, i, j);
-                  add(i, j, tangent != 0 ? value + tangent * a.newton_projection[j] *
-                                                     a.newton_projection[i] :
-                                           value);
-                  if (block_preconditioner)
-                    a.preconditioner(i, j) += value * JxW;
-                }
               for (const unsigned int j : a.fluid_dofs)
                 {
                   const double drag = drag_pair(i, j);
@@ -257,27 +347,18 @@ namespace dilatant
                 }
               for (const unsigned int j : a.pressure_dofs)
                 {
-                  const double coupling = a.grad_q[j] * (phi * a.v_s[i]);
+                  const double coupling = s.grad_q[j] * (phi * s.v_s[i]);
                   add(i, j, coupling);
                   add(j, i, coupling);
                 }
             }
           for (const unsigned int i : a.fluid_dofs)
-            {
-              for (const unsigned int j : a.fluid_dofs)
-                {
-                  const double value = velocity_pair(fluid, i, j);
-                  add(i, j, value);
-                  if (block_preconditioner)
-                    a.preconditioner(i, j) += value * JxW;
-                }
-              for (const unsigned int j : a.pressure_dofs)
-                {
-                  const double coupling = a.grad_q[j] * ((1 - phi) * a.v_f[i]);
-                  add(i, j, coupling);
-                  add(j, i, coupling);
-                }
-            }
+            for (const unsigned int j : a.pressure_dofs)
+              {
+                const double coupling = s.grad_q[j] * ((1 - phi) * s.v_f[i]);
+                add(i, j, coupling);
+                add(j, i, coupling);
+              }
           if (block_preconditioner)
             {
               // Pressure block of the preconditioner: a mass matrix and a
@@ -287,11 +368,11 @@ namespace dilatant
               for (const unsigned int i : a.pressure_dofs)
                 for (const unsigned int j : a.pressure_dofs)
                   a.preconditioner(i, j) +=
-                    (mass * a.q[j] * a.q[i] + darcy * (a.grad_q[j] * a.grad_q[i])) * JxW;
+                    (mass * s.q[j] * s.q[i] + darcy * (s.grad_q[j] * s.grad_q[i])) * JxW;
             }
           for (unsigned int i = 0; i < a.n_dofs; ++i)
-            a.rhs(i) += (c.solid_force[k] * a.v_s[i] + c.fluid_force[k] * a.v_f[i] -
-                         c.mass_source[k] * a.q[i]) *
+            a.rhs(i) += (c.solid_force[k] * s.v_s[i] + c.fluid_force[k] * s.v_f[i] -
+                         c.mass_source[k] * s.q[i]) *
                         JxW;
         }
     }
@@ -312,7 +393,7 @@ namespace dilatant
       std::fill(a.compaction_flux.begin(), a.compaction_flux.end(), 0.);
       std::fill(a.non_flux_part.begin(), a.non_flux_part.end(), Tensor<1, dim>());
       for (unsigned int k = 0; k < a.n_q; ++k)
-        for (unsigned int i = 0; i < a.n_dofs; ++i)
+        for (const unsigned int i : a.solid_dofs)
           a.non_flux_part[i] += a.fe_values[a.solid].value(i, k) * a.fe_values.JxW(k);
       const auto add_face_part = [&](const FEFaceValuesBase<dim> &values,
                                      const Tensor<1, dim>         &lever,
@@ -321,7 +402,7 @@ namespace dilatant
           {
             const Tensor<1, dim> &n   = values.normal_vector(k);
             const double          JxW = values.JxW(k);
-            for (unsigned int i = 0; i < a.n_dofs; ++i)
+            for (const unsigned int i : a.solid_dofs)
               {
                 const double flux = (values[a.solid].value(i, k) * n) * JxW;
                 a.solid_flux[i] += flux;
@@ -387,7 +468,8 @@ namespace dilatant
           g_start += face.gradient_weight * (neighbor_start - own * p_start);
           g_own += own * face.gradient_weight;
         }
-      for (unsigned int i = 0; i < a.n_dofs; ++i)
+      // Only solid shape functions have fluxes and a Newton pressure weight.
+      for (const unsigned int i : a.solid_dofs)
         {
           a.rhs(i) += p_start * a.solid_flux[i] - a.non_flux_part[i] * g_start;
           // Newton: the viscosity's dependence on p_s of the iterate (zero
@@ -396,7 +478,7 @@ namespace dilatant
           const double row = zeta_K * (a.solid_flux[i] + a.non_flux_part[i] * g_own -
                                        a.pressure_weight[i]);
           if (row != 0)
-            for (unsigned int j = 0; j < a.n_dofs; ++j)
+            for (const unsigned int j : a.solid_dofs)
               a.matrix(i, j) += row * a.compaction_flux[j];
         }
     }
