@@ -150,26 +150,28 @@ namespace dilatant
       if (a.shapes_read && (a.shapes_with_gradients || !gradients) &&
           a.fe_values.get_cell_similarity() == CellSimilarity::translation)
         return;
-      const FEValues<dim> &fv = a.fe_values;
+      const FEValues<dim> &fv         = a.fe_values;
+      const auto           read_phase = [&](const FEValuesExtractors::Vector       &phase,
+                                  const std::vector<unsigned int>      &dofs,
+                                  const unsigned int                    k,
+                                  std::vector<Tensor<1, dim>>          &v,
+                                  std::vector<SymmetricTensor<2, dim>> &e,
+                                  std::vector<double>                  &div,
+                                  std::vector<Tensor<2, dim>>          &grad) {
+        for (const unsigned int i : dofs)
+          {
+            v[i]   = fv[phase].value(i, k);
+            e[i]   = fv[phase].symmetric_gradient(i, k);
+            div[i] = fv[phase].divergence(i, k);
+            if (gradients)
+              grad[i] = fv[phase].gradient(i, k);
+          }
+      };
       for (unsigned int k = 0; k < a.n_q; ++k)
         {
           PointShapes<dim> &s = a.shapes[k];
-          for (const unsigned int i : a.solid_dofs)
-            {
-              s.v_s[i]   = fv[a.solid].value(i, k);
-              s.e_s[i]   = fv[a.solid].symmetric_gradient(i, k);
-              s.div_s[i] = fv[a.solid].divergence(i, k);
-              if (gradients)
-                s.grad_v_s[i] = fv[a.solid].gradient(i, k);
-            }
-          for (const unsigned int i : a.fluid_dofs)
-            {
-              s.v_f[i]   = fv[a.fluid].value(i, k);
-              s.e_f[i]   = fv[a.fluid].symmetric_gradient(i, k);
-              s.div_f[i] = fv[a.fluid].divergence(i, k);
-              if (gradients)
-                s.grad_v_f[i] = fv[a.fluid].gradient(i, k);
-            }
+          read_phase(a.solid, a.solid_dofs, k, s.v_s, s.e_s, s.div_s, s.grad_v_s);
+          read_phase(a.fluid, a.fluid_dofs, k, s.v_f, s.e_f, s.div_f, s.grad_v_f);
           for (const unsigned int i : a.pressure_dofs)
             {
               s.q[i]      = fv[a.pressure].value(i, k);
@@ -596,6 +598,8 @@ namespace dilatant
         preconditioner_matrix = 0;
       }
 
+    if (scatter.empty())
+      scatter.reinit(dof_handler, constraints, matrix);
     CellAssembly<dim> a(fe, shape_functions_of_block, FlowSystem<dim>::quadrature());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -618,7 +622,13 @@ namespace dilatant
           add_continuity_boundary_terms(a, cell, model);
 
           cell->get_dof_indices(a.dof_indices);
-          constraints.distribute_local_to_global(a.matrix, a.rhs, a.dof_indices, matrix, rhs);
+          if (scatter.covers(cell->active_cell_index()))
+            {
+              scatter.add(cell->active_cell_index(), a.matrix);
+              constraints.distribute_local_to_global(a.rhs, a.dof_indices, rhs);
+            }
+          else
+            constraints.distribute_local_to_global(a.matrix, a.rhs, a.dof_indices, matrix, rhs);
           if (block_preconditioner)
             constraints.distribute_local_to_global(a.preconditioner,
                                                    a.dof_indices,

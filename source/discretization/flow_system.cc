@@ -119,6 +119,7 @@ namespace dilatant
       }
     sparsity.compress();
     matrix.reinit(sparsity);
+    scatter.clear();
     preconditioner_matrix.clear();
   }
 
@@ -145,6 +146,17 @@ namespace dilatant
           constraints.add_line(first_pressure);
       }
     constraints.close();
+
+    // Rebuilt every step with new boundary values; the scatter holds while
+    // the same lines are constrained.
+    std::vector<types::global_dof_index> lines;
+    for (const auto &line : constraints.get_lines())
+      lines.push_back(line.index);
+    if (lines != scatter_constrained_lines)
+      {
+        scatter_constrained_lines = std::move(lines);
+        scatter.clear();
+      }
 
   }
 

@@ -1,6 +1,7 @@
 #ifndef dilatant_discretization_flow_system_h
 #define dilatant_discretization_flow_system_h
 
+#include <dilatant/discretization/cell_matrix_scatter.h>
 #include <dilatant/discretization/flow_coefficients.h>
 
 #include <deal.II/base/index_set.h>
@@ -195,6 +196,10 @@ namespace dilatant
     dealii::TrilinosWrappers::SparseMatrix matrix;
     dealii::TrilinosWrappers::SparseMatrix preconditioner_matrix;
     dealii::TrilinosWrappers::MPI::Vector  rhs;
+    // The positions of the unconstrained cells' entries in the matrix, for
+    // the constrained lines they were found with (empty: to be found).
+    CellMatrixScatter                            scatter;
+    std::vector<dealii::types::global_dof_index> scatter_constrained_lines;
   };
 } // namespace dilatant
 
