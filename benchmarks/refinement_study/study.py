@@ -7,7 +7,7 @@ of the deposit profiles), a figure of those differences against wall
 time, and a figure of the probe series themselves.
 
     benchmarks/refinement_study/study.py SCENE OUT_DIR REFERENCE VARIANT...
-        [--exe build/dilatant] [--end-time T]
+        [--exe build/dilatant] [--end-time T] [--repeats N]
 
 Each VARIANT is NAME or NAME:ENTRY=VALUE;ENTRY=VALUE..., entries written
 "Subsection/Entry" as in the .prm; NAME alone runs the scene as it is.
@@ -22,9 +22,12 @@ times') as the relative L2 difference of the heights at the reference's
 columns (the run's profile interpolated linearly in x), the largest over
 the profile times. OUT_DIR/series.png draws every run's probe series
 against time, one panel per probe. The wall time is the run's own
-('Report wall time' is switched on); runs go one after another, in the
-current directory (run from the repository root when the scene includes
-files relative to it). doc/studies/ holds the studies made with it.
+('Report wall time' is switched on); with --repeats N each variant runs N
+times (OUT_DIR/NAME, NAME.2, ..., NAME.N; the same results, another wall
+time) and the table gives the median wall time and the range. Runs go one
+after another, in the current directory (run from the repository root
+when the scene includes files relative to it). doc/studies/ holds the
+studies made with it.
 """
 import argparse
 import os
@@ -118,6 +121,8 @@ def main():
     parser.add_argument("variants", nargs="+")
     parser.add_argument("--exe", default=os.path.join(ROOT, "build", "dilatant"))
     parser.add_argument("--end-time", type=float)
+    parser.add_argument("--repeats", type=int, default=1,
+                        help="runs of each variant; the table has the median wall time")
     args = parser.parse_args()
 
     scene = os.path.abspath(args.scene)
@@ -128,13 +133,20 @@ def main():
         sys.exit("the reference %s is not one of the variants %s" % (args.reference, names))
     os.makedirs(args.out_dir, exist_ok=True)
 
-    runs = {}
+    runs, walls = {}, {}
     for name, entries in variants:
-        directory = os.path.abspath(os.path.join(args.out_dir, name))
-        run_cached(args.exe, scene, directory,
-                   {"Report wall time": "true", "Time stepping/End time": "%g" % end_time, **entries},
-                   end_time)
-        runs[name] = read_csv(os.path.join(directory, "statistics.csv"))
+        walls[name] = []
+        for repeat in range(1, args.repeats + 1):
+            directory = os.path.abspath(os.path.join(
+                args.out_dir, name if repeat == 1 else "%s.%d" % (name, repeat)))
+            run_cached(args.exe, scene, directory,
+                       {"Report wall time": "true", "Time stepping/End time": "%g" % end_time,
+                        **entries},
+                       end_time)
+            statistics = read_csv(os.path.join(directory, "statistics.csv"))
+            walls[name].append(statistics["Wall time since the start (s)"][-1])
+            if repeat == 1:
+                runs[name] = statistics
 
     reference = runs[args.reference]
     t_ref = reference["Time (s)"]
@@ -149,7 +161,7 @@ def main():
                                       os.path.join(args.out_dir, name))]
         rows.append((name, int(s["Number of mesh cells"][-1]),
                      int(s["Number of flow degrees of freedom"][-1]), len(s["Time (s)"]) - 1,
-                     s["Wall time since the start (s)"][-1], errors))
+                     float(np.median(walls[name])), errors))
 
     # Measures the scene does not report are left out.
     kept = [k for k in range(len(measures)) if not all(np.isnan(r[5][k]) for r in rows)]
@@ -160,13 +172,18 @@ def main():
                 "and of the front from `%s` (deposit profile: the largest relative L2 "
                 "difference of the heights over the profile times).\n\n"
                 % (os.path.relpath(scene, ROOT), end_time, args.reference))
-        f.write("| run | cells (end) | flow DoFs (end) | steps | wall time (s) | "
+        wall_heading = ("wall time (s)" if args.repeats == 1 else
+                        "wall time (s): median of %d (range)" % args.repeats)
+        f.write("| run | cells (end) | flow DoFs (end) | steps | %s | " % wall_heading
                 + " | ".join(measures) + " |\n")
         f.write("|---|---|---|---|---|" + "---|" * len(measures) + "\n")
         for name, cells, dofs, steps, wall, errors in rows:
             differences = ["–" if name == args.reference else "%.2e" % e for e in errors]
-            f.write("| %s | %d | %d | %d | %.1f | %s |\n" % (
-                name, cells, dofs, steps, wall, " | ".join(differences)))
+            wall_text = "%.1f" % wall
+            if args.repeats > 1:
+                wall_text += " (%.1f–%.1f)" % (min(walls[name]), max(walls[name]))
+            f.write("| %s | %d | %d | %d | %s | %s |\n" % (
+                name, cells, dofs, steps, wall_text, " | ".join(differences)))
     print(open(os.path.join(args.out_dir, "study.md")).read())
 
     plot_series(runs, names, probes, os.path.join(args.out_dir, "series.png"))
