@@ -139,7 +139,7 @@ namespace dilatant
                         "Most FGMRES iterations of one solve (also the size "
                         "of its Krylov basis).");
       prm.declare_entry("Refactorization threshold",
-                        "20",
+                        "10",
                         Patterns::Integer(1),
                         "With the reused factorisation: a solve that needs "
                         "more FGMRES iterations than this makes the next "
