@@ -15,6 +15,8 @@ namespace dilatant
                             const TrilinosWrappers::SparseMatrix &matrix)
   {
     clear();
+    for (const auto &line : constraints.get_lines())
+      constrained_lines.push_back(line.index);
     const Epetra_CrsMatrix &storage = matrix.trilinos_matrix();
     const IndexSet          owned   = matrix.locally_owned_range_indices();
     n_cell_dofs                     = dof_handler.get_fe().n_dofs_per_cell();
@@ -69,6 +71,18 @@ namespace dilatant
   {
     first_position.clear();
     positions.clear();
+    constrained_lines.clear();
+  }
+
+
+
+  void
+  CellMatrixScatter::keep_if_same_lines(const AffineConstraints<double> &constraints)
+  {
+    const auto lines = constraints.get_lines();
+    if (!std::equal(lines.begin(), lines.end(), constrained_lines.begin(), constrained_lines.end(),
+                    [](const auto &line, const auto index) { return line.index == index; }))
+      clear();
   }
 
 

@@ -147,16 +147,8 @@ namespace dilatant
       }
     constraints.close();
 
-    // Rebuilt every step with new boundary values; the scatter holds while
-    // the same lines are constrained.
-    std::vector<types::global_dof_index> lines;
-    for (const auto &line : constraints.get_lines())
-      lines.push_back(line.index);
-    if (lines != scatter_constrained_lines)
-      {
-        scatter_constrained_lines = std::move(lines);
-        scatter.clear();
-      }
+    // Rebuilt every step with new boundary values, mostly on the same lines.
+    scatter.keep_if_same_lines(constraints);
 
   }
 

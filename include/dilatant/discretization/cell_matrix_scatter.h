@@ -18,7 +18,8 @@ namespace dilatant
    * AffineConstraints::distribute_local_to_global looks every entry up in
    * its row (the same sums in the same order: the matrix is the same to the
    * last bit). The positions hold while the matrix keeps its pattern and
-   * the constraints their lines: reinit() after either changes.
+   * the constraints their lines: clear() after the pattern changes, and
+   * keep_if_same_lines() after the constraints are rebuilt.
    */
   class CellMatrixScatter
   {
@@ -31,6 +32,10 @@ namespace dilatant
 
     void
     clear();
+
+    /** Clears the positions unless @p constraints constrain the lines they were found with. */
+    void
+    keep_if_same_lines(const dealii::AffineConstraints<double> &constraints);
 
     bool
     empty() const
@@ -58,6 +63,8 @@ namespace dilatant
     // pattern; the local entry is then zero).
     std::vector<double *> positions;
     unsigned int          n_cell_dofs = 0;
+    // The constrained lines the positions were found with.
+    std::vector<dealii::types::global_dof_index> constrained_lines;
   };
 } // namespace dilatant
 

@@ -196,10 +196,9 @@ namespace dilatant
     dealii::TrilinosWrappers::SparseMatrix matrix;
     dealii::TrilinosWrappers::SparseMatrix preconditioner_matrix;
     dealii::TrilinosWrappers::MPI::Vector  rhs;
-    // The positions of the unconstrained cells' entries in the matrix, for
-    // the constrained lines they were found with (empty: to be found).
-    CellMatrixScatter                            scatter;
-    std::vector<dealii::types::global_dof_index> scatter_constrained_lines;
+    // The positions of the unconstrained cells' entries in the matrix
+    // (empty: to be found by the next assembly).
+    CellMatrixScatter scatter;
   };
 } // namespace dilatant
 
