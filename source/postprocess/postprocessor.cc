@@ -2,6 +2,7 @@
 #include <dilatant/postprocess/deposit_statistics.h>
 #include <dilatant/postprocess/flow_statistics.h>
 #include <dilatant/postprocess/granular_statistics.h>
+#include <dilatant/postprocess/power_budget_statistics.h>
 #include <dilatant/postprocess/probe_values.h>
 #include <dilatant/postprocess/reference_error_statistics.h>
 #include <dilatant/postprocess/transport_statistics.h>
@@ -23,6 +24,8 @@ namespace dilatant
     const bool contact_pressure = flow.uses_contact_pressure();
     postprocessors.push_back(
       std::make_unique<FlowStatistics<dim>>(flow.nonlinear_scheme(), flow.iterated_coupling));
+    if (flow.report_power_budget)
+      postprocessors.push_back(std::make_unique<PowerBudgetStatistics<dim>>());
     if (flow.transport)
       postprocessors.push_back(std::make_unique<TransportStatistics<dim>>(contact_pressure));
     if (!probes.pressure_probes().points.empty() || !probes.velocity_probes().points.empty())

@@ -158,6 +158,19 @@ namespace dilatant
                         "Whether the momentum equations carry the convection "
                         "rho phi (u.grad) u of each phase, linearised by "
                         "Picard iterations. Needs Inertia other than 'off'.");
+      prm.declare_entry("Report power budget",
+                        "false",
+                        Patterns::Bool(),
+                        "Whether every step reports the power of each term of "
+                        "the flow equations on the new solution (statistics "
+                        "columns in W per metre of width, and the kinetic "
+                        "energy in J/m): the weight, and its part on the solid "
+                        "velocity without face flux (u_s - Pi u_s, which moves "
+                        "no grains in the transport of phi), in all cells and "
+                        "in those without solid pressure; inertia, viscous and "
+                        "drag dissipation, pore pressure, the contact pressure "
+                        "on face fluxes and without, and the residual of their "
+                        "balance. Costs about one assembly per step.");
       prm.declare_entry("Solid pressure",
                         "none",
                         Patterns::Selection("none|lithostatic|contact pressure"),
@@ -251,6 +264,7 @@ namespace dilatant
                    inertia_name == "BDF1" ? Inertia::bdf1 :
                                             Inertia::bdf2;
       convection = prm.get_bool("Convection");
+      report_power_budget = prm.get_bool("Report power budget");
       require_entry(!convection || inertia != Inertia::off,
                     "Two-phase flow/Convection",
                     prm.get("Convection"),

@@ -1,3 +1,4 @@
+#include <dilatant/discretization/flow_power_budget.h>
 #include <dilatant/input_error.h>
 #include <dilatant/simulator/simulator.h>
 
@@ -64,6 +65,24 @@ namespace dilatant
       nonlinear_solver.solve(flow_system, flow_solver, assemble, problem, iterate);
     report.solved = true;
     flow_solution = iterate;
+    if (two_phase_flow.report_power_budget)
+      {
+        // With the coefficients of the solution itself.
+        TrilinosWrappers::MPI::Vector ghosted = flow_system.make_ghosted_vector();
+        ghosted                               = iterate;
+        state.iterate                         = &ghosted;
+        // The buoyant weight as the coefficients take it.
+        Tensor<1, dim> weight = (two_phase_flow.solid_density - two_phase_flow.fluid_density) *
+                                two_phase_flow.gravity_vector();
+        if (two_phase_flow.solid_pressure == "lithostatic")
+          weight[dim - 1] = 0;
+        report.power = flow_power_budget(flow_system,
+                                         *two_phase_flow.coefficients(state),
+                                         ghosted,
+                                         weight,
+                                         two_phase_flow.solid_density,
+                                         two_phase_flow.fluid_density);
+      }
     return report;
   }
 
@@ -91,7 +110,10 @@ namespace dilatant
         if (pass == 1)
           flow = pass_report;
         else
-          flow.add_pass(pass_report);
+          {
+            flow.add_pass(pass_report);
+            flow.power = pass_report.power;
+          }
         flow.coupling_passes = pass;
         if (!two_phase_flow.transport)
           break;

@@ -2,6 +2,7 @@
 #define dilatant_postprocess_postprocessor_h
 
 #include <dilatant/discretization/flow_nonlinear_solver.h>
+#include <dilatant/discretization/flow_power_budget.h>
 #include <dilatant/discretization/flow_system.h>
 #include <dilatant/discretization/transport_system.h>
 #include <dilatant/output/statistics.h>
@@ -33,6 +34,9 @@ namespace dilatant
     /** Flow and transport passes of the step, and the last change. */
     unsigned int coupling_passes = 1;
     double       coupling_change = 0;
+    /** The power of each term on the solution ('Report power budget'; of
+     *  the last pass), 0 without a solve. */
+    FlowPowerBudget power;
 
     /** Add the iterations of a further coupling pass. */
     void
@@ -101,6 +105,7 @@ namespace dilatant
    * solve always; the transport with 'Transport solid fraction'; the
    * probes where points are listed; the packing with dilatancy, p_ss or the
    * contact pressure; the reference errors with a 'Reference solution';
+   * the power budget with 'Two-phase flow/Report power budget';
    * the deposit front and profiles with 'Deposit/Report front' or
    * 'Deposit/Profile times' (@p deposit: its settings; the profiles go to
    * @p output_directory).

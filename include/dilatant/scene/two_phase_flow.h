@@ -107,6 +107,8 @@ namespace dilatant
 
     Inertia inertia    = Inertia::off;
     bool    convection = false;
+    /** 'Report power budget': the power of each term, every step. */
+    bool report_power_budget = false;
     /** Whether phi moves with the solid. */
     bool transport = true;
     /** "none", "lithostatic" or "contact pressure" (see the entry). */
