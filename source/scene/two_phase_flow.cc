@@ -170,7 +170,7 @@ namespace dilatant
                         "in those without solid pressure; inertia, viscous and "
                         "drag dissipation, pore pressure, the contact pressure "
                         "on face fluxes and without, and the residual of their "
-                        "balance. Costs about one assembly per step.");
+                        "balance; its time is the timing summary's 'power budget'.");
       prm.declare_entry("Solid pressure",
                         "none",
                         Patterns::Selection("none|lithostatic|contact pressure"),

@@ -68,6 +68,7 @@ namespace dilatant
     if (two_phase_flow.report_power_budget)
       {
         // With the coefficients of the solution itself.
+        TimerOutput::Scope            scope(timer, "power budget");
         TrilinosWrappers::MPI::Vector ghosted = flow_system.make_ghosted_vector();
         ghosted                               = iterate;
         state.iterate                         = &ghosted;
