@@ -32,6 +32,13 @@ def pressures_at_data_times(run):
     return rows
 
 
+def table_cell(value):
+    """A model value, or (value, time) of an extremum; empty if not reached."""
+    if value is None:
+        return ""
+    return "%.1f (%s)" % value if isinstance(value, tuple) else "%.1f" % value
+
+
 def main():
     if len(sys.argv) < 3 or sys.argv[1] not in ("dense", "loose"):
         sys.exit(__doc__)
@@ -53,11 +60,7 @@ def main():
     print("| measure | data | " + " | ".join(labels) + " |")
     print("|---|---|" + "---|" * len(labels))
     for measure, values in table.items():
-        def cell(value):
-            if value is None:
-                return ""
-            return "%.1f (%s)" % value if isinstance(value, tuple) else "%.1f" % value
-        cells = [cell(values.get(label)) for label in labels]
+        cells = [table_cell(values.get(label)) for label in labels]
         print("| %s | %s | %s |" % (measure, "%.1f" % data[measure] if measure in data else "",
                                     " | ".join(cells)))
     rows = (("cells (end)", "Number of mesh cells", "%d"),

@@ -1,68 +1,17 @@
 // The power of each term of the flow equations on their solution.
 #include <dilatant/discretization/flow_power_budget.h>
+#include <dilatant/discretization/solid_face_fluxes.h>
+#include <dilatant/physics/strain_rate.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 
-#include <array>
+#include <numeric>
 
 namespace dilatant
 {
   using namespace dealii;
-
-  namespace
-  {
-    /** Of u_s on a cell: its outward flux through each face, their sum
-     *  (the integral of div u_s) and the integral of Pi u_s,
-     *  sum_F flux_F (x_F - x_K), by subfaces where a face meets finer cells
-     *  (as the assembly takes them). */
-    template <int dim>
-    struct CellFluxes
-    {
-      std::array<double, GeometryInfo<dim>::faces_per_cell> face_flux{};
-      double                                                divergence = 0;
-      Tensor<1, dim>                                        integral_pi_u;
-    };
-
-    template <int dim, typename Cell>
-    CellFluxes<dim>
-    cell_fluxes(const Cell                          &cell,
-                FEFaceValues<dim>                   &face_values,
-                FESubfaceValues<dim>                &subface_values,
-                const TrilinosWrappers::MPI::Vector &solution,
-                std::vector<Tensor<1, dim>>         &u)
-    {
-      const FEValuesExtractors::Vector solid(0);
-      CellFluxes<dim>                  result;
-      const auto add = [&](const FEFaceValuesBase<dim> &values,
-                           const unsigned int           f,
-                           const Tensor<1, dim>        &lever) {
-        values[solid].get_function_values(solution, u);
-        double flux = 0;
-        for (unsigned int k = 0; k < u.size(); ++k)
-          flux += u[k] * values.normal_vector(k) * values.JxW(k);
-        result.face_flux[f] += flux;
-        result.divergence += flux;
-        result.integral_pi_u += flux * lever;
-      };
-      for (const unsigned int f : cell->face_indices())
-        if (!cell->at_boundary(f) && cell->neighbor(f)->has_children())
-          for (unsigned int sf = 0; sf < cell->face(f)->n_children(); ++sf)
-            {
-              subface_values.reinit(cell, f, sf);
-              add(subface_values, f, cell->face(f)->child(sf)->center() - cell->center());
-            }
-        else
-          {
-            face_values.reinit(cell, f);
-            add(face_values, f, cell->face(f)->center() - cell->center());
-          }
-      return result;
-    }
-  } // namespace
-
-
 
   template <int dim>
   FlowPowerBudget
@@ -80,39 +29,46 @@ namespace dilatant
                             quadrature,
                             update_values | update_gradients | update_quadrature_points |
                               update_JxW_values);
-    FEFaceValues<dim>    face_values(system.get_fe(),
+    FEFaceValues<dim>                face_values(system.get_fe(),
                                   face_quadrature,
                                   update_values | update_normal_vectors | update_JxW_values);
-    FESubfaceValues<dim> subface_values(system.get_fe(),
-                                        face_quadrature,
-                                        update_values | update_normal_vectors |
-                                          update_JxW_values);
     const FEValuesExtractors::Vector     solid(0), fluid(dim);
     const FEValuesExtractors::Scalar     pressure(2 * dim);
     const unsigned int                   n_q = quadrature.size();
     std::vector<Tensor<1, dim>>          u(n_q), w(n_q), grad_p(n_q);
     std::vector<SymmetricTensor<2, dim>> e_u(n_q), e_w(n_q);
-    std::vector<Tensor<1, dim>>          u_face(face_quadrature.size());
 
-    // The fluxes of every cell at hand: a cell's reconstructed gradient
-    // reads its neighbours' implicit p_c, which their divergence sets.
-    std::vector<CellFluxes<dim>> fluxes(dofs.get_triangulation().n_active_cells());
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (!cell->is_artificial())
-        fluxes[cell->active_cell_index()] =
-          cell_fluxes(cell, face_values, subface_values, solution, u_face);
-    const auto end_pressure = [&](const double start, const double bulk_viscosity,
-                                  const auto &cell) {
-      return start - bulk_viscosity / cell->measure() *
-                       fluxes[cell->active_cell_index()].divergence;
+    // The solid face fluxes of the own cells (by subfaces on hanging
+    // faces, as the assembly takes Pi v); a neighbour's divergence sets its
+    // implicit p_c in the cell's reconstructed gradient.
+    const SolidFaceFluxes<dim> fluxes(dofs, dofs, solution);
+    std::vector<double>        neighbor_fluxes;
+    const auto divergence = [&](const typename DoFHandler<dim>::active_cell_iterator &cell) {
+      if (cell->is_locally_owned())
+        {
+          const auto f = fluxes.of(cell);
+          return std::accumulate(f.begin(), f.end(), 0.);
+        }
+      cell_solid_face_fluxes(face_values, cell, solution, neighbor_fluxes);
+      return std::accumulate(neighbor_fluxes.begin(), neighbor_fluxes.end(), 0.);
+    };
+    // int_K Pi u_s = sum_F flux_F (x_F - x_K).
+    const auto integral_pi_u = [&](const typename DoFHandler<dim>::active_cell_iterator &cell) {
+      Tensor<1, dim> integral;
+      for (const unsigned int f : cell->face_indices())
+        {
+          const auto subfaces = fluxes.of_subfaces(cell, f);
+          if (subfaces.size() == 0)
+            integral += fluxes.of(cell)[f] * (cell->face(f)->center() - cell->center());
+          for (unsigned int sf = 0; sf < subfaces.size(); ++sf)
+            integral += subfaces[sf] * (cell->face(f)->child(sf)->center() - cell->center());
+        }
+      return integral;
     };
 
     FlowPowerBudget       b;
     FlowCoefficients<dim> c;
     c.resize(n_q);
-    const auto deviatoric_square = [](const SymmetricTensor<2, dim> &e) {
-      return e * e - trace(e) * trace(e) / 3;
-    };
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -136,8 +92,8 @@ namespace dilatant
               b.inertia += (c.solid_mass[q] * u[q] * u[q] - (c.solid_force[q] - weight) * u[q] +
                             c.fluid_mass[q] * w[q] * w[q] - c.fluid_force[q] * w[q]) *
                            JxW;
-              b.solid_viscous += 2 * c.solid_viscosity[q] * deviatoric_square(e_u[q]) * JxW;
-              b.fluid_viscous += 2 * c.fluid_viscosity[q] * deviatoric_square(e_w[q]) * JxW;
+              b.solid_viscous += 2 * c.solid_viscosity[q] * physics::deviatoric_square(e_u[q]) * JxW;
+              b.fluid_viscous += 2 * c.fluid_viscosity[q] * physics::deviatoric_square(e_w[q]) * JxW;
               b.drag += c.drag[q] * (u[q] - w[q]).norm_square() * JxW;
               b.pore_pressure += grad_p[q] * (phi * u[q] + (1 - phi) * w[q]) * JxW;
               b.kinetic_energy +=
@@ -146,8 +102,7 @@ namespace dilatant
               integral_u += u[q] * JxW;
               phi_integral += phi * JxW;
             }
-          const CellFluxes<dim> &own      = fluxes[cell->active_cell_index()];
-          const Tensor<1, dim>   non_flux = integral_u - own.integral_pi_u;
+          const Tensor<1, dim> non_flux = integral_u - integral_pi_u(cell);
           // phi is one value per cell in the scenes: its mean.
           const double weight_non_flux = phi_integral / cell->measure() * weight_per_phi * non_flux;
           b.weight_without_face_flux += weight_non_flux;
@@ -159,7 +114,7 @@ namespace dilatant
           // with its upwind ratios, the neighbours with their divergence.
           double compaction = 0;
           for (const unsigned int f : cell->face_indices())
-            compaction += c.contact_faces[f].upwind_ratio * own.face_flux[f];
+            compaction += c.contact_faces[f].upwind_ratio * fluxes.of(cell)[f];
           const double p_end = c.contact_pressure_start -
                                c.contact_bulk_viscosity / cell->measure() * compaction;
           Tensor<1, dim> g;
@@ -167,15 +122,18 @@ namespace dilatant
             {
               double p_neighbor = 0;
               if (face.neighbor_in_contact)
-                p_neighbor = end_pressure(face.neighbor_pressure_start,
-                                          face.neighbor_bulk_viscosity,
-                                          face.subface_no == numbers::invalid_unsigned_int ?
-                                            cell->neighbor(face.face_no) :
-                                            cell->neighbor_child_on_subface(face.face_no,
-                                                                            face.subface_no));
+                {
+                  const typename DoFHandler<dim>::active_cell_iterator neighbor =
+                    face.subface_no == numbers::invalid_unsigned_int ?
+                      cell->neighbor(face.face_no) :
+                      cell->neighbor_child_on_subface(face.face_no, face.subface_no);
+                  p_neighbor = face.neighbor_pressure_start - face.neighbor_bulk_viscosity /
+                                                                neighbor->measure() *
+                                                                divergence(neighbor);
+                }
               g += face.gradient_weight * (p_neighbor - face.own_pressure_factor * p_end);
             }
-          b.contact_face_flux += -p_end * own.divergence;
+          b.contact_face_flux += -p_end * divergence(cell);
           b.contact_without_face_flux += g * non_flux;
         }
     FlowPowerBudget sum;

@@ -347,6 +347,18 @@ namespace dilatant
 
 
   template <int dim>
+  Tensor<1, dim>
+  TwoPhaseFlow<dim>::weight_gravity() const
+  {
+    Tensor<1, dim> g = gravity_vector();
+    if (solid_pressure == "lithostatic")
+      g[dim - 1] = 0;
+    return g;
+  }
+
+
+
+  template <int dim>
   bool
   TwoPhaseFlow<dim>::is_nonlinear() const
   {

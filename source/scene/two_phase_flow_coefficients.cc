@@ -101,7 +101,7 @@ namespace dilatant
         const double rho_s = flow.solid_density, rho_f = flow.fluid_density;
         const double nu_f  = flow.fluid_kinematic_viscosity;
         const auto  &a     = state.bdf;
-        const Tensor<1, dim> down = flow.gravity_vector();
+        const Tensor<1, dim> weight_gravity = flow.weight_gravity();
 
         c.advection = flow.convection;
         const bool newton = flow.newton();
@@ -186,9 +186,7 @@ namespace dilatant
               physics::masking_drag_coefficient(flow.clear_fluid, phi_q);
 
             // Buoyant weight of the grains (p is the excess pore pressure).
-            c.solid_force[q] = phi_q * (rho_s - rho_f) * down;
-            if (flow.solid_pressure == "lithostatic")
-              c.solid_force[q][dim - 1] -= phi_q * (rho_s - rho_f) * down[dim - 1];
+            c.solid_force[q] = phi_q * (rho_s - rho_f) * weight_gravity;
             c.fluid_force[q] = Tensor<1, dim>();
             c.mass_source[q] = 0;
             c.solid_mass[q] = c.fluid_mass[q] = 0;

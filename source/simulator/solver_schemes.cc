@@ -72,15 +72,12 @@ namespace dilatant
         TrilinosWrappers::MPI::Vector ghosted = flow_system.make_ghosted_vector();
         ghosted                               = iterate;
         state.iterate                         = &ghosted;
-        // The buoyant weight as the coefficients take it.
-        Tensor<1, dim> weight = (two_phase_flow.solid_density - two_phase_flow.fluid_density) *
-                                two_phase_flow.gravity_vector();
-        if (two_phase_flow.solid_pressure == "lithostatic")
-          weight[dim - 1] = 0;
         report.power = flow_power_budget(flow_system,
                                          *two_phase_flow.coefficients(state),
                                          ghosted,
-                                         weight,
+                                         (two_phase_flow.solid_density -
+                                          two_phase_flow.fluid_density) *
+                                           two_phase_flow.weight_gravity(),
                                          two_phase_flow.solid_density,
                                          two_phase_flow.fluid_density);
       }

@@ -102,6 +102,14 @@ namespace dilatant
     dealii::Tensor<1, dim>
     gravity_vector() const;
 
+    /**
+     * The gravity the buoyant weight of the grains, phi (rho_s - rho_f) g,
+     * acts with in the solid momentum: g, without its vertical part with
+     * 'Solid pressure = lithostatic', whose pressure carries it (m/s^2).
+     */
+    dealii::Tensor<1, dim>
+    weight_gravity() const;
+
     physics::EngelundDrag             drag;
     physics::ClearFluidRegularization clear_fluid;
 
