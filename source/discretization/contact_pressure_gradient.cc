@@ -117,6 +117,54 @@ namespace dilatant
     // Cells without solid pressure (no contacts, no p_ss) get no g.
     if (p_c > 0)
       set_gradient_weights(phi_cell, own, p_c, step_size, c);
+    set_suspended_share(phi_cell, own, c);
+  }
+
+
+
+  template <int dim>
+  void
+  ContactPressureGradient<dim>::set_suspended_share(
+    const typename DoFHandler<dim>::active_cell_iterator &phi_cell,
+    const CellPacking                                    &own,
+    FlowCoefficients<dim>                                &c) const
+  {
+    c.suspended_share = 0;
+    if (inputs.step_start_fluxes == nullptr || c.contact_pressure_start > 0 ||
+        c.contact_bulk_viscosity > 0 || own.phi_pl <= 0 || rests_on_contact(phi_cell))
+      return;
+    c.suspended_share = 1 - std::min(own.phi / own.phi_pl, 1.);
+    // Where the solid leaves, the cell's own phi; where it enters, the
+    // neighbour's (0 through the domain boundary), as the transport.
+    const auto carried = [&](const double flux, const auto &across, const unsigned int k) {
+      return flux >= 0 ? own.phi : across.empty() ? 0. : inputs.packing(across[k]).phi;
+    };
+    c.carried_fraction.resize(phi_cell->n_faces());
+    for (const unsigned int f : phi_cell->face_indices())
+      {
+        const auto across   = cells_across(phi_cell, f);
+        const auto subfaces = inputs.step_start_fluxes->of_subfaces(phi_cell, f);
+        if (subfaces.size() == 0)
+          c.carried_fraction[f][0] = carried(inputs.step_start_fluxes->of(phi_cell)[f], across, 0);
+        for (unsigned int sf = 0; sf < subfaces.size(); ++sf)
+          c.carried_fraction[f][sf] = carried(subfaces[sf], across, sf);
+      }
+  }
+
+
+
+  template <int dim>
+  bool
+  ContactPressureGradient<dim>::rests_on_contact(
+    const typename DoFHandler<dim>::active_cell_iterator &phi_cell) const
+  {
+    const int below = faces_below_and_above(phi_cell, inputs.unit_down)[0];
+    if (below < 0)
+      return false;
+    for (const auto &cell : cells_across(phi_cell, below))
+      if (start_pressure(inputs.packing(cell)) > 0)
+        return true;
+    return false;
   }
 
 

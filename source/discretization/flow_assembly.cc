@@ -2,6 +2,7 @@
 // contact pressure (cell-wise, with its reconstructed gradient and the
 // neighbours' implicit parts) and the boundary part of the continuity.
 #include <dilatant/discretization/flow_system.h>
+#include <dilatant/discretization/raviart_thomas.h>
 #include <dilatant/physics/strain_rate.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -90,6 +91,8 @@ namespace dilatant
         , compaction_flux(n_dofs)
         , neighbor_flux(solid_dofs.size())
         , non_flux_part(n_dofs)
+        , face_flux_of(GeometryInfo<dim>::faces_per_cell, std::vector<double>(n_dofs))
+        , suspended_v_s(n_q, std::vector<Tensor<1, dim>>(n_dofs))
       {
         c.resize(n_q);
       }
@@ -130,6 +133,11 @@ namespace dilatant
       // neighbour; the integral of the part without face flux, v - Pi v.
       std::vector<double>         solid_flux, compaction_flux, neighbor_flux;
       std::vector<Tensor<1, dim>> non_flux_part;
+      // Suspended grains: each solid shape function's flux through each
+      // face, and v + s (Pi v - v) at the quadrature points, on which the
+      // solid's phi grad p acts.
+      std::vector<std::vector<double>>         face_flux_of;
+      std::vector<std::vector<Tensor<1, dim>>> suspended_v_s;
 
       const FEValuesExtractors::Vector solid{0}, fluid{dim};
       const FEValuesExtractors::Scalar pressure{2 * dim};
@@ -347,9 +355,10 @@ namespace dilatant
                       a.preconditioner(j, i) += drag * JxW;
                     }
                 }
+              const Tensor<1, dim> &v_i = c.suspended_share > 0 ? a.suspended_v_s[k][i] : s.v_s[i];
               for (const unsigned int j : a.pressure_dofs)
                 {
-                  const double coupling = s.grad_q[j] * (phi * s.v_s[i]);
+                  const double coupling = s.grad_q[j] * (phi * v_i);
                   add(i, j, coupling);
                   add(j, i, coupling);
                 }
@@ -383,9 +392,11 @@ namespace dilatant
 
     /**
      * The cell's fluxes of each solid shape function: through its faces
-     * (plain and upwind-weighted) and the integral of its part without
-     * face flux, v - Pi v (int_K Pi v = sum_F flux_F (x_F - x_K), F the
-     * faces, or the subfaces of a face that meets finer cells).
+     * (plain and upwind-weighted, and per face) and the integral of its
+     * part without face flux, v - Pi v (int_K Pi v = sum_F flux_F (x_F -
+     * x_K), F the faces, or the subfaces of a face that meets finer
+     * cells). With suspended grains, also the share of the weight that
+     * acts on the face fluxes, each (sub)face's with the phi it carries.
      */
     template <int dim, typename Cell>
     void
@@ -397,9 +408,18 @@ namespace dilatant
       for (unsigned int k = 0; k < a.n_q; ++k)
         for (const unsigned int i : a.solid_dofs)
           a.non_flux_part[i] += a.fe_values[a.solid].value(i, k) * a.fe_values.JxW(k);
+      for (auto &f : a.face_flux_of)
+        std::fill(f.begin(), f.end(), 0.);
+      const FlowCoefficients<dim> &c = a.c;
       const auto add_face_part = [&](const FEFaceValuesBase<dim> &values,
                                      const Tensor<1, dim>         &lever,
-                                     const double                  upwind_ratio) {
+                                     const double                  upwind_ratio,
+                                     const unsigned int            face_no,
+                                     const unsigned int            subface_no) {
+        const double weight = c.suspended_share > 0 ?
+                                c.suspended_share * c.carried_fraction[face_no][subface_no] *
+                                  (c.unit_fraction_weight * lever) :
+                                0.;
         for (unsigned int k = 0; k < a.face_quadrature.size(); ++k)
           {
             const Tensor<1, dim> &n   = values.normal_vector(k);
@@ -408,8 +428,10 @@ namespace dilatant
               {
                 const double flux = (values[a.solid].value(i, k) * n) * JxW;
                 a.solid_flux[i] += flux;
+                a.face_flux_of[face_no][i] += flux;
                 a.compaction_flux[i] += upwind_ratio * flux;
                 a.non_flux_part[i] -= flux * lever;
+                a.rhs(i) += weight * flux;
               }
           }
       };
@@ -425,14 +447,39 @@ namespace dilatant
                 a.fe_subface_values.reinit(cell, face_no, sf);
                 add_face_part(a.fe_subface_values,
                               cell->face(face_no)->child(sf)->center() - cell->center(),
-                              upwind_ratio);
+                              upwind_ratio,
+                              face_no,
+                              sf);
               }
           else
             {
               a.fe_face_values.reinit(cell, face_no);
               add_face_part(a.fe_face_values,
                             cell->face(face_no)->center() - cell->center(),
-                            upwind_ratio);
+                            upwind_ratio,
+                            face_no,
+                            0);
+            }
+        }
+    }
+
+
+
+    /** Suspended grains: v + s (Pi v - v) of each solid shape function at
+     *  each quadrature point (compute_solid_fluxes first). */
+    template <int dim, typename Cell>
+    void
+    compute_suspended_velocities(CellAssembly<dim> &a, const Cell &cell)
+    {
+      const double s = a.c.suspended_share;
+      for (const unsigned int i : a.solid_dofs)
+        {
+          const auto flux = [&](const unsigned int f) { return a.face_flux_of[f][i]; };
+          for (unsigned int k = 0; k < a.n_q; ++k)
+            {
+              const Tensor<1, dim> v  = a.fe_values[a.solid].value(i, k);
+              const Tensor<1, dim> pi = raviart_thomas_value(cell, flux, a.fe_values.quadrature_point(k));
+              a.suspended_v_s[k][i]   = v + s * (pi - v);
             }
         }
     }
@@ -455,8 +502,6 @@ namespace dilatant
     add_own_contact_terms(CellAssembly<dim> &a, const Cell &cell)
     {
       const FlowCoefficients<dim> &c = a.c;
-      compute_solid_fluxes(a, cell);
-
       const double p_start = c.contact_pressure_start;
       const double zeta_K  = c.contact_bulk_viscosity / cell->measure();
       // g at the start of the step, and the weight of the cell's own
@@ -611,6 +656,10 @@ namespace dilatant
           std::fill(a.pressure_weight.begin(), a.pressure_weight.end(), 0.);
           a.preconditioner = 0;
 
+          if (a.c.contact)
+            compute_solid_fluxes(a, cell);
+          if (a.c.suspended_share > 0)
+            compute_suspended_velocities(a, cell);
           add_volume_terms(a, block_preconditioner, cell->diameter() / std::sqrt(double(dim)));
           if (a.c.contact)
             {

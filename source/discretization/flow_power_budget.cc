@@ -1,5 +1,6 @@
 // The power of each term of the flow equations on their solution.
 #include <dilatant/discretization/flow_power_budget.h>
+#include <dilatant/discretization/raviart_thomas.h>
 #include <dilatant/discretization/solid_face_fluxes.h>
 #include <dilatant/physics/strain_rate.h>
 
@@ -66,6 +67,23 @@ namespace dilatant
       return integral;
     };
 
+    // sum_F phi_F rho' g . (x_F - x_K) flux_F(u_s), by (sub)faces.
+    const auto suspended_weight_on_fluxes = [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+                                                const FlowCoefficients<dim> &c) {
+      double power = 0;
+      for (const unsigned int f : cell->face_indices())
+        {
+          const auto subfaces = fluxes.of_subfaces(cell, f);
+          if (subfaces.size() == 0)
+            power += c.carried_fraction[f][0] * fluxes.of(cell)[f] *
+                     (weight_per_phi * (cell->face(f)->center() - cell->center()));
+          for (unsigned int sf = 0; sf < subfaces.size(); ++sf)
+            power += c.carried_fraction[f][sf] * subfaces[sf] *
+                     (weight_per_phi * (cell->face(f)->child(sf)->center() - cell->center()));
+        }
+      return power;
+    };
+
     FlowPowerBudget       b;
     FlowCoefficients<dim> c;
     c.resize(n_q);
@@ -82,11 +100,20 @@ namespace dilatant
           fe_values[pressure].get_function_gradients(solution, grad_p);
           Tensor<1, dim> integral_u;
           double         phi_integral = 0;
+          // A suspended share of the weight and of phi grad p acts on
+          // Pi u_s (FlowCoefficients::suspended_share).
+          const double s         = c.suspended_share;
+          const auto   face_flux = [&](const unsigned int f) { return fluxes.of(cell)[f]; };
           for (unsigned int q = 0; q < n_q; ++q)
             {
               const double         JxW    = fe_values.JxW(q);
               const double         phi    = c.solid_fraction[q];
-              const Tensor<1, dim> weight = phi * weight_per_phi;
+              const Tensor<1, dim> weight = (1 - s) * phi * weight_per_phi;
+              const Tensor<1, dim> u_p =
+                s > 0 ? u[q] + s * (raviart_thomas_value(cell, face_flux,
+                                                         fe_values.quadrature_point(q)) -
+                                    u[q]) :
+                        u[q];
               b.weight += weight * u[q] * JxW;
               // solid_force holds the weight and the old-time inertia.
               b.inertia += (c.solid_mass[q] * u[q] * u[q] - (c.solid_force[q] - weight) * u[q] +
@@ -95,16 +122,19 @@ namespace dilatant
               b.solid_viscous += 2 * c.solid_viscosity[q] * physics::deviatoric_square(e_u[q]) * JxW;
               b.fluid_viscous += 2 * c.fluid_viscosity[q] * physics::deviatoric_square(e_w[q]) * JxW;
               b.drag += c.drag[q] * (u[q] - w[q]).norm_square() * JxW;
-              b.pore_pressure += grad_p[q] * (phi * u[q] + (1 - phi) * w[q]) * JxW;
+              b.pore_pressure += grad_p[q] * (phi * u_p + (1 - phi) * w[q]) * JxW;
               b.kinetic_energy +=
                 (rho_s * phi * u[q].norm_square() + rho_f * (1 - phi) * w[q].norm_square()) / 2 *
                 JxW;
               integral_u += u[q] * JxW;
               phi_integral += phi * JxW;
             }
+          if (s > 0)
+            b.weight += s * suspended_weight_on_fluxes(cell, c);
           const Tensor<1, dim> non_flux = integral_u - integral_pi_u(cell);
           // phi is one value per cell in the scenes: its mean.
-          const double weight_non_flux = phi_integral / cell->measure() * weight_per_phi * non_flux;
+          const double weight_non_flux =
+            (1 - s) * phi_integral / cell->measure() * weight_per_phi * non_flux;
           b.weight_without_face_flux += weight_non_flux;
           if (!c.contact || c.contact_pressure_start <= 0)
             b.weight_without_face_flux_free += weight_non_flux;

@@ -68,6 +68,10 @@ namespace dilatant
             inputs.flow_dofs               = state.flow_dofs;
             inputs.iterate                 = state.iterate;
             inputs.previous_pass           = state.previous_pass;
+            inputs.step_start_fluxes       = state.step_start_fluxes;
+            const Tensor<1, dim> g         = flow.weight_gravity();
+            if (g.norm() > 0)
+              inputs.unit_down = g / g.norm();
             inputs.linear_surface_gradient = flow.linear_surface_gradient;
             contact = std::make_unique<ContactPressureGradient<dim>>(inputs);
           }
@@ -107,8 +111,10 @@ namespace dilatant
         const bool newton = flow.newton();
         c.viscosity_tangent = newton;
         c.contact   = flow.uses_contact_pressure();
+        c.suspended_share = 0;
         if (c.contact)
           contact->reconstruct(phi_cell, state.step_size, c);
+        c.unit_fraction_weight = (rho_s - rho_f) * weight_gravity;
         // The frictional viscosity: |S| of the iterate, p_s = p_c at the end
         // of the step as the iterate compacts the cell.
         double solid_pressure = 0, packing_pressure = 0;
@@ -185,8 +191,9 @@ namespace dilatant
                 flow.drag, phi_q, relative_speed, rho_f, nu_f) +
               physics::masking_drag_coefficient(flow.clear_fluid, phi_q);
 
-            // Buoyant weight of the grains (p is the excess pore pressure).
-            c.solid_force[q] = phi_q * (rho_s - rho_f) * weight_gravity;
+            // Buoyant weight of the grains (p is the excess pore pressure);
+            // a suspended share acts on the face fluxes (flow assembly).
+            c.solid_force[q] = (1 - c.suspended_share) * phi_q * c.unit_fraction_weight;
             c.fluid_force[q] = Tensor<1, dim>();
             c.mass_source[q] = 0;
             c.solid_mass[q] = c.fluid_mass[q] = 0;

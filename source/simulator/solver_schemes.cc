@@ -1,6 +1,9 @@
 #include <dilatant/discretization/flow_power_budget.h>
+#include <dilatant/discretization/solid_face_fluxes.h>
 #include <dilatant/input_error.h>
 #include <dilatant/simulator/simulator.h>
+
+#include <optional>
 
 namespace dilatant
 {
@@ -40,6 +43,15 @@ namespace dilatant
     state.rheology      = &rheology.law;
     state.granular      = &granular;
     state.previous_pass = previous_pass;
+    // The weight of suspended grains reads the solid fluxes of u^n.
+    std::optional<SolidFaceFluxes<dim>> step_start_fluxes;
+    if (two_phase_flow.uses_contact_pressure())
+      {
+        step_start_fluxes.emplace(transport_system.get_dof_handler(),
+                                  flow_system.get_dof_handler(),
+                                  flow_old);
+        state.step_start_fluxes = &*step_start_fluxes;
+      }
 
     const bool block_preconditioner = flow_solver.needs_block_preconditioner();
     const auto assemble = [&](const TrilinosWrappers::MPI::Vector &ghosted_iterate) {

@@ -2,6 +2,7 @@
 #define dilatant_discretization_contact_pressure_gradient_h
 
 #include <dilatant/discretization/flow_coefficients.h>
+#include <dilatant/discretization/solid_face_fluxes.h>
 #include <dilatant/physics/granular_rheology.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -60,6 +61,11 @@ namespace dilatant
       const dealii::DoFHandler<dim>               *flow_dofs     = nullptr;
       const dealii::TrilinosWrappers::MPI::Vector *iterate       = nullptr;
       const dealii::TrilinosWrappers::MPI::Vector *previous_pass = nullptr;
+      /** The solid face fluxes at the step's start (u^n), and the unit
+       *  vector along gravity: for the weight of suspended grains
+       *  (FlowCoefficients::suspended_share; none without them). */
+      const SolidFaceFluxes<dim> *step_start_fluxes = nullptr;
+      dealii::Tensor<1, dim>      unit_down;
       /** 'Packing surface/Cell pressure gradient = linear profile'. */
       bool linear_surface_gradient = false;
     };
@@ -150,6 +156,17 @@ namespace dilatant
                          double                                                        p_c,
                          double                                                        step_size,
                          FlowCoefficients<dim>                                        &c);
+
+    /** The suspended share of the cell and the phi its faces carry. */
+    void
+    set_suspended_share(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell,
+                        const CellPacking                                            &own,
+                        FlowCoefficients<dim>                                        &c) const;
+
+    /** Whether the face neighbour most nearly below @p phi_cell along
+     *  gravity is a packing in contact (p_c > 0). */
+    bool
+    rests_on_contact(const typename dealii::DoFHandler<dim>::active_cell_iterator &phi_cell) const;
 
     /** Read @p neighbor, across face face.face_no (or one of its
      *  subfaces); sets the neighbour's fields of @p face when its packing

@@ -1,11 +1,13 @@
 #ifndef dilatant_discretization_flow_coefficients_h
 #define dilatant_discretization_flow_coefficients_h
 
+#include <deal.II/base/geometry_info.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/grid/tria.h>
 
+#include <array>
 #include <vector>
 
 namespace dilatant
@@ -147,6 +149,27 @@ namespace dilatant
       double                 neighbor_pressure_start = 0;
       double                 neighbor_bulk_viscosity = 0;
     };
+    /**
+     * Suspended grains (doc/model.md, "Weight of suspended grains"). In a
+     * cell without solid pressure whose neighbour below is no packing in
+     * contact, the share suspended_share = 1 - min(phi/phi_pl, 1) of the
+     * weight and of the solid's phi grad p (with its adjoint in the
+     * continuity) acts on Pi v_s, the lowest-order Raviart-Thomas
+     * interpolant of v_s, instead of v_s; the weight on each face's flux
+     * with the phi the transport carries through it by the solid flux at
+     * the step's start (carried_fraction, per face and subface, index 0
+     * where the face meets no finer cells), lever x_F - x_K:
+     *   int weight . v_s  :=  (1 - s) int phi rho' g . v_s
+     *                          + s sum_F phi_F rho' g . (x_F - x_K) flux_F(v_s).
+     * Its work is then what the transport releases. 0 elsewhere;
+     * solid_force holds the rest of the weight.
+     */
+    double suspended_share = 0;
+    std::vector<std::array<double, dealii::GeometryInfo<dim>::max_children_per_face>>
+      carried_fraction;
+    /** (rho_s - rho_f) g, the weight of a unit solid fraction (N m^-3). */
+    dealii::Tensor<1, dim> unit_fraction_weight;
+
     bool                          contact                = false;
     double                        contact_pressure_start = 0;
     double                        contact_bulk_viscosity = 0;

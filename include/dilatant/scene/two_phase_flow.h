@@ -18,6 +18,9 @@
 
 namespace dilatant
 {
+  template <int dim>
+  class SolidFaceFluxes;
+
   /** How the time derivative of the momentum equations is discretised. */
   enum class Inertia
   {
@@ -75,6 +78,9 @@ namespace dilatant
        * it: p_c = p_c(phi^k) - zeta (mean div u_s - mean div u_s^k).
        */
       const dealii::TrilinosWrappers::MPI::Vector *previous_pass = nullptr;
+      /** The solid face fluxes of u^n, for the weight of suspended grains
+       *  with the contact pressure (FlowCoefficients::suspended_share). */
+      const SolidFaceFluxes<dim> *step_start_fluxes = nullptr;
     };
 
     /** BDF weights for this step, from the current and previous step sizes. */
