@@ -4,14 +4,17 @@
 // refined into four cells of 0.5 x 0.5, so that the coarse cell's face
 // x = 1 meets two finer cells. Then conservation over ten steps of a
 // divergence-free but non-polynomial solid velocity on a mesh refined
-// twice around one corner.
+// twice around one corner, and the lowest-order Raviart-Thomas interpolant
+// of the solid velocity from its face fluxes on that mesh.
 
 #include <dilatant/discretization/cell_field.h>
+#include <dilatant/discretization/raviart_thomas.h>
 #include <dilatant/discretization/solid_face_fluxes.h>
 #include <dilatant/discretization/transport_system.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -194,5 +197,40 @@ main(int argc, char **argv)
               << (largest_change > 1e-4 ? "above" : "below") << " 1e-4; relative change of the "
               << "solid volume after 10 steps " << (relative < 1e-14 ? "below" : "above")
               << " 1e-14\n";
+
+    // Pi v from the face fluxes: exact for a field of its space,
+    // (a + b x, c + d y); for any field int_K Pi v = sum_F flux_F (x_F -
+    // x_K), which the flow assembly uses.
+    const FunctionFromFunctionObjects<2> linear_velocity(
+      {[](const Point<2> &p) { return 0.3 + 0.5 * p[0]; },
+       [](const Point<2> &p) { return -0.2 + 0.7 * p[1]; }});
+    const auto            linear_flow = solid_velocity(flow_dofs, linear_velocity);
+    const SolidFaceFluxes<2> linear_fluxes(transport.get_dof_handler(), flow_dofs, linear_flow);
+    const SolidFaceFluxes<2> stream_fluxes(transport.get_dof_handler(), flow_dofs, flow);
+    const QGauss<2>          gauss(2);
+    double                   largest_error = 0, largest_mismatch = 0;
+    for (const auto &cell : transport.get_dof_handler().active_cell_iterators())
+      {
+        const auto linear = [&](const unsigned int f) { return linear_fluxes.of(cell)[f]; };
+        const auto stream = [&](const unsigned int f) { return stream_fluxes.of(cell)[f]; };
+        Tensor<1, 2> integral, levered;
+        for (unsigned int q = 0; q < gauss.size(); ++q)
+          {
+            const Point<2> x = cell->bounding_box().unit_to_real(gauss.point(q));
+            Tensor<1, 2>   exact;
+            for (unsigned int d = 0; d < 2; ++d)
+              exact[d] = linear_velocity.value(x, d);
+            largest_error = std::max(largest_error, (raviart_thomas_value(cell, linear, x) - exact).norm());
+            integral += raviart_thomas_value(cell, stream, x) * gauss.weight(q) * cell->measure();
+          }
+        for (const unsigned int f : cell->face_indices())
+          levered += stream(f) * (cell->face(f)->center() - cell->center());
+        largest_mismatch = std::max(largest_mismatch, (integral - levered).norm() / cell->measure());
+      }
+    std::cout << "Raviart-Thomas interpolant on the " << triangulation.n_active_cells()
+              << " cells: error for (0.3 + 0.5 x, -0.2 + 0.7 y) "
+              << (largest_error < 1e-12 ? "below" : "above")
+              << " 1e-12; int_K Pi v - sum_F flux_F (x_F - x_K) of the stream function "
+              << (largest_mismatch < 1e-12 ? "below" : "above") << " 1e-12 of |K|\n";
   }
 }
