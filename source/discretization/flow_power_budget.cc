@@ -19,7 +19,6 @@ namespace dilatant
   flow_power_budget(const FlowSystem<dim>               &system,
                     const FlowCoefficientModel<dim>     &model,
                     const TrilinosWrappers::MPI::Vector &solution,
-                    const Tensor<1, dim>                &weight_per_phi,
                     const double                         rho_s,
                     const double                         rho_f)
   {
@@ -53,35 +52,34 @@ namespace dilatant
       cell_solid_face_fluxes(face_values, cell, solution, neighbor_fluxes);
       return std::accumulate(neighbor_fluxes.begin(), neighbor_fluxes.end(), 0.);
     };
-    // int_K Pi u_s = sum_F flux_F (x_F - x_K).
-    const auto integral_pi_u = [&](const typename DoFHandler<dim>::active_cell_iterator &cell) {
-      Tensor<1, dim> integral;
-      for (const unsigned int f : cell->face_indices())
-        {
-          const auto subfaces = fluxes.of_subfaces(cell, f);
-          if (subfaces.size() == 0)
-            integral += fluxes.of(cell)[f] * (cell->face(f)->center() - cell->center());
-          for (unsigned int sf = 0; sf < subfaces.size(); ++sf)
-            integral += subfaces[sf] * (cell->face(f)->child(sf)->center() - cell->center());
-        }
-      return integral;
+    // Over the (sub)faces F of a cell: int_K Pi u_s = sum_F flux_F (x_F -
+    // x_K), and with suspended grains sum_F phi_F rho' g . (x_F - x_K) flux_F.
+    struct FaceFluxMoments
+    {
+      Tensor<1, dim> integral_pi_u;
+      double         suspended_weight = 0;
     };
-
-    // sum_F phi_F rho' g . (x_F - x_K) flux_F(u_s), by (sub)faces.
-    const auto suspended_weight_on_fluxes = [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
-                                                const FlowCoefficients<dim> &c) {
-      double power = 0;
+    const auto face_flux_moments = [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+                                       const FlowCoefficients<dim>                          &c) {
+      FaceFluxMoments m;
+      const auto      add = [&](const double flux, const Tensor<1, dim> &lever, const double phi_f) {
+        m.integral_pi_u += flux * lever;
+        m.suspended_weight += phi_f * flux * (c.unit_fraction_weight * lever);
+      };
+      const bool suspended = c.suspended_share > 0;
       for (const unsigned int f : cell->face_indices())
         {
           const auto subfaces = fluxes.of_subfaces(cell, f);
           if (subfaces.size() == 0)
-            power += c.carried_fraction[f][0] * fluxes.of(cell)[f] *
-                     (weight_per_phi * (cell->face(f)->center() - cell->center()));
+            add(fluxes.of(cell)[f],
+                cell->face(f)->center() - cell->center(),
+                suspended ? c.carried_fraction[f][0] : 0.);
           for (unsigned int sf = 0; sf < subfaces.size(); ++sf)
-            power += c.carried_fraction[f][sf] * subfaces[sf] *
-                     (weight_per_phi * (cell->face(f)->child(sf)->center() - cell->center()));
+            add(subfaces[sf],
+                cell->face(f)->child(sf)->center() - cell->center(),
+                suspended ? c.carried_fraction[f][sf] : 0.);
         }
-      return power;
+      return m;
     };
 
     FlowPowerBudget       b;
@@ -108,7 +106,7 @@ namespace dilatant
             {
               const double         JxW    = fe_values.JxW(q);
               const double         phi    = c.solid_fraction[q];
-              const Tensor<1, dim> weight = (1 - s) * phi * weight_per_phi;
+              const Tensor<1, dim> weight = (1 - s) * phi * c.unit_fraction_weight;
               const Tensor<1, dim> u_p =
                 s > 0 ? u[q] + s * (raviart_thomas_value(cell, face_flux,
                                                          fe_values.quadrature_point(q)) -
@@ -129,12 +127,12 @@ namespace dilatant
               integral_u += u[q] * JxW;
               phi_integral += phi * JxW;
             }
-          if (s > 0)
-            b.weight += s * suspended_weight_on_fluxes(cell, c);
-          const Tensor<1, dim> non_flux = integral_u - integral_pi_u(cell);
+          const FaceFluxMoments moments = face_flux_moments(cell, c);
+          b.weight += s * moments.suspended_weight;
+          const Tensor<1, dim> non_flux = integral_u - moments.integral_pi_u;
           // phi is one value per cell in the scenes: its mean.
           const double weight_non_flux =
-            (1 - s) * phi_integral / cell->measure() * weight_per_phi * non_flux;
+            (1 - s) * phi_integral / cell->measure() * c.unit_fraction_weight * non_flux;
           b.weight_without_face_flux += weight_non_flux;
           if (!c.contact || c.contact_pressure_start <= 0)
             b.weight_without_face_flux_free += weight_non_flux;
@@ -189,7 +187,6 @@ namespace dilatant
   flow_power_budget(const FlowSystem<2> &,
                     const FlowCoefficientModel<2> &,
                     const TrilinosWrappers::MPI::Vector &,
-                    const Tensor<1, 2> &,
                     const double,
                     const double);
 } // namespace dilatant

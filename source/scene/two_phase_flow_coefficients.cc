@@ -111,7 +111,6 @@ namespace dilatant
         const bool newton = flow.newton();
         c.viscosity_tangent = newton;
         c.contact   = flow.uses_contact_pressure();
-        c.suspended_share = 0;
         if (c.contact)
           contact->reconstruct(phi_cell, state.step_size, c);
         c.unit_fraction_weight = (rho_s - rho_f) * weight_gravity;

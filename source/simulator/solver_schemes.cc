@@ -87,9 +87,6 @@ namespace dilatant
         report.power = flow_power_budget(flow_system,
                                          *two_phase_flow.coefficients(state),
                                          ghosted,
-                                         (two_phase_flow.solid_density -
-                                          two_phase_flow.fluid_density) *
-                                           two_phase_flow.weight_gravity(),
                                          two_phase_flow.solid_density,
                                          two_phase_flow.fluid_density);
       }

@@ -167,7 +167,9 @@ namespace dilatant
     double suspended_share = 0;
     std::vector<std::array<double, dealii::GeometryInfo<dim>::max_children_per_face>>
       carried_fraction;
-    /** (rho_s - rho_f) g, the weight of a unit solid fraction (N m^-3). */
+    /** (rho_s - rho_f) g, the weight of a unit solid fraction (N m^-3),
+     *  of which solid_force holds (1 - suspended_share) phi; 0 in a model
+     *  that puts no weight of grains there. */
     dealii::Tensor<1, dim> unit_fraction_weight;
 
     bool                          contact                = false;

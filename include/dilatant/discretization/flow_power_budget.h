@@ -46,15 +46,14 @@ namespace dilatant
   /**
    * The budget of @p solution (ghosted) with the coefficients of @p model,
    * which must be those the solution was computed with; the buoyant weight
-   * of the grains is phi @p weight_per_solid_fraction. The cells must be
-   * rectangles (as for the contact pressure).
+   * of the grains is the model's phi FlowCoefficients::unit_fraction_weight.
+   * The cells must be rectangles (as for the contact pressure).
    */
   template <int dim>
   FlowPowerBudget
   flow_power_budget(const FlowSystem<dim>                       &system,
                     const FlowCoefficientModel<dim>             &model,
                     const dealii::TrilinosWrappers::MPI::Vector &solution,
-                    const dealii::Tensor<1, dim>                &weight_per_solid_fraction,
                     const double                                 solid_density,
                     const double                                 fluid_density);
 } // namespace dilatant
