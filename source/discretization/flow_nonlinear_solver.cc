@@ -60,6 +60,43 @@ namespace dilatant
                       "81, 59, 37 at 1.5, 73, 53, 33 at 1.7, and do not "
                       "converge at 2 (doc/studies/rondon_nonlinear_scheme.md). "
                       "1: plain Picard. Must be < 2. Units: none.");
+    prm.declare_entry("Maximum line search steps",
+                      "0",
+                      Patterns::Integer(0),
+                      "With 'Nonlinear scheme = Newton': how often an "
+                      "update whose residual (in the system assembled with "
+                      "the new iterate, l2 norm) is not below (1 - 1e-4 "
+                      "a) times the last one is halved, a the fraction of "
+                      "the update taken (backtracking with the Armijo "
+                      "test); after the last halving the update is taken "
+                      "as it is. Each halving costs an assembly, no solve. "
+                      "0: full updates, which converge quadratically on "
+                      "the avalanche layer (9, 6, 3 iterations in its "
+                      "first steps, 20, 6, 3 with 5 halvings); the Rondon "
+                      "columns from rest need 5 with 'Newton tangent "
+                      "safety factor' 0.9 (doc/studies/rondon_nonlinear_scheme.md). "
+                      "Units: none.");
+    prm.declare_entry("Maximum forcing term",
+                      "0.1",
+                      Patterns::Double(0., 1.),
+                      "Inexact linear solves in the nonlinear iterations "
+                      "(FGMRES methods of 'Flow solver'): the solve of an "
+                      "iteration may stop once its residual is below eta "
+                      "times the residual of the iterate it starts from "
+                      "(l2 norms), eta this value in the first iteration "
+                      "and then Eisenstat and Walker's choice 2 (0.9 times "
+                      "the square of the last ratio of residuals, "
+                      "safeguarded), at most this value; or at 'Flow "
+                      "solver/Relative tolerance'. A kept factorisation then "
+                      "serves more solves: on the Rondon columns at 1 cm to "
+                      "1 s, 0.1 takes a fifth to a third less wall time "
+                      "than exact solves with Picard and with Newton "
+                      "(a sixth to an eighth of the factorisations); 0.5 "
+                      "takes more iterations for no gain (wall time within "
+                      "10 % of 0.1) "
+                      "(doc/studies/rondon_nonlinear_scheme.md). 0: every "
+                      "solve to the relative tolerance. Must be < 1. "
+                      "Units: none.");
     prm.declare_entry("Nonlinear tolerance",
                       "1e-8",
                       Patterns::Double(0.),
@@ -82,10 +119,16 @@ namespace dilatant
     restart_damping          = prm.get_double("Restart damping");
     restart_damping_residual = prm.get_double("Restart damping residual");
     picard_relaxation        = prm.get_double("Picard relaxation");
+    max_line_search_steps    = prm.get_integer("Maximum line search steps");
+    max_forcing              = prm.get_double("Maximum forcing term");
     require_entry(picard_relaxation < 2,
                   "Two-phase flow/Picard relaxation",
                   prm.get("Picard relaxation"),
                   "must be < 2 (1: plain Picard)");
+    require_entry(max_forcing < 1,
+                  "Two-phase flow/Maximum forcing term",
+                  prm.get("Maximum forcing term"),
+                  "must be < 1 (0: exact linear solves)");
     require_entry(restart_damping > 0,
                   "Two-phase flow/Restart damping",
                   prm.get("Restart damping"),
@@ -97,17 +140,31 @@ namespace dilatant
 
   namespace
   {
+    /** The residual of an iterate in the system assembled with it. */
+    struct Residual
+    {
+      /** |A u - b| (l2, the free DoFs). */
+      double norm;
+      /** max(|b|, |A u|). */
+      double scale;
+
+      double
+      relative() const
+      {
+        return norm / scale;
+      }
+    };
+
     /**
-     * |A u - b| / max(|b|, |A u|) over the DoFs that are not constrained
-     * (their rows only hold the constraint, whose values distribute() sets).
+     * |A u - b| and its ratio to max(|b|, |A u|) over the DoFs that are not
+     * constrained (their rows only hold the constraint, whose values
+     * distribute() sets).
      */
-    double
-    relative_residual(const TrilinosWrappers::SparseMatrix &A,
-                      const TrilinosWrappers::MPI::Vector  &u,
-                      const TrilinosWrappers::MPI::Vector  &b,
-                      const AffineConstraints<double>      &constraints,
-                      const double                          tolerance,
-                      bool                                 &converged)
+    Residual
+    residual_of(const TrilinosWrappers::SparseMatrix &A,
+                const TrilinosWrappers::MPI::Vector  &u,
+                const TrilinosWrappers::MPI::Vector  &b,
+                const AffineConstraints<double>      &constraints)
     {
       TrilinosWrappers::MPI::Vector Au(b);
       A.vmult(Au, u);
@@ -117,9 +174,25 @@ namespace dilatant
       constraints.set_zero(residual);
       constraints.set_zero(Au);
       constraints.set_zero(b_free);
-      const double scale = std::max(b_free.l2_norm(), Au.l2_norm());
-      converged          = residual.l2_norm() <= tolerance * scale;
-      return residual.l2_norm() / scale;
+      const double norm = residual.l2_norm();
+      return {norm, std::max(b_free.l2_norm(), Au.l2_norm())};
+    }
+
+    /**
+     * The forcing term of the next linear solve after an iteration that
+     * changed the residual norm by @p ratio: Eisenstat and Walker's choice
+     * 2 (gamma 0.9, alpha 2), with their safeguard against a sudden fall,
+     * at most @p max_forcing.
+     */
+    double
+    next_forcing(const double forcing, const double ratio, const double max_forcing)
+    {
+      if (!std::isfinite(ratio))
+        return max_forcing;
+      double next = 0.9 * ratio * ratio;
+      if (0.9 * forcing * forcing > 0.1)
+        next = std::max(next, 0.9 * forcing * forcing);
+      return std::min(next, max_forcing);
     }
 
     /**
@@ -172,6 +245,16 @@ namespace dilatant
     ghosted_iterate                               = iterate;
     TrilinosWrappers::MPI::Vector last_iterate;
     double                        residual = 1;
+    // The line search: the iterate an update started from, the update,
+    // the fraction of it taken and the residual norm at its start.
+    const bool                    line_search = problem.line_search && max_line_search_steps > 0;
+    TrilinosWrappers::MPI::Vector update_start, update;
+    double                        update_fraction = 1, start_norm = 0;
+    unsigned int                  halvings        = 0;
+    // Inexact solves: FGMRES may stop at this fraction of the residual
+    // the update starts from.
+    const bool                    inexact = problem.nonlinear && max_forcing > 0;
+    double                        forcing = 0;
     for (unsigned int k = 0;; ++k)
       {
         // A system that does not depend on the iterate needs one solve.
@@ -181,14 +264,39 @@ namespace dilatant
         const auto &A = system.get_matrix();
         const auto &b = system.get_rhs();
 
+        if (k == 0 && (line_search || inexact))
+          {
+            start_norm = residual_of(A, iterate, b, constraints).norm;
+            forcing    = max_forcing;
+          }
         // Converged when the latest iterate solves the system assembled
         // with it.
         if (k > 0)
           {
-            bool converged = false;
-            residual = relative_residual(A, iterate, b, constraints, tolerance, converged);
-            if (converged)
+            const Residual r = residual_of(A, iterate, b, constraints);
+            residual         = r.relative();
+            if (r.norm <= tolerance * r.scale)
               break;
+            // Backtracking (Armijo): halve the update until the residual
+            // falls; the last halving is taken as it is.
+            if (line_search && r.norm > (1 - 1e-4 * update_fraction) * start_norm &&
+                halvings < max_line_search_steps)
+              {
+                update_fraction /= 2;
+                ++halvings;
+                ++report.line_search_steps;
+                iterate = update_start;
+                iterate.add(update_fraction, update);
+                constraints.distribute(iterate);
+                ghosted_iterate = iterate;
+                --k;
+                continue;
+              }
+            if (inexact)
+              forcing = next_forcing(forcing, r.norm / start_norm, max_forcing);
+            start_norm      = r.norm;
+            update_fraction = 1;
+            halvings        = 0;
             if (k == max_iterations)
               {
                 failure = "the " + problem.scheme + " iterations of the flow at t = " +
@@ -207,20 +315,29 @@ namespace dilatant
                                                                   1.;
         if (factor != 1)
           last_iterate = iterate;
+        if (line_search)
+          update_start = iterate;
         std::optional<TimerOutput::Scope> scope;
         if (problem.timer != nullptr)
           scope.emplace(*problem.timer, "flow linear solves");
         solve_constrained_rows(A, b, constraints, iterate);
+        linear_solver.residual_target = forcing * start_norm;
         const SolverReport solve = linear_solver.solve(
           A,
           iterate,
           b,
           block_preconditioner ? &system.get_block_preconditioner() : nullptr,
           constant_modes);
+        linear_solver.residual_target = 0;
         scope.reset();
         if (factor != 1)
           iterate.sadd(factor, 1 - factor, last_iterate);
         constraints.distribute(iterate);
+        if (line_search)
+          {
+            update = iterate;
+            update -= update_start;
+          }
         ghosted_iterate = iterate;
         ++report.nonlinear_iterations;
         report.linear_iterations += solve.iterations;

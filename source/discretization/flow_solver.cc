@@ -196,7 +196,8 @@ namespace dilatant
       return norm_b > 0 ? residual.l2_norm() / norm_b : residual.l2_norm();
     }
 
-    /** FGMRES on A x = b; returns the iteration count or throws. */
+    /** FGMRES on A x = b to the larger of @p tolerance |b| and
+     *  @p residual_target; returns the iteration count or throws. */
     template <typename Preconditioner>
     unsigned int
     fgmres(const TrilinosWrappers::SparseMatrix &A,
@@ -204,9 +205,13 @@ namespace dilatant
            const TrilinosWrappers::MPI::Vector  &b,
            const Preconditioner                 &preconditioner,
            const double                          tolerance,
-           const unsigned int                    max_iterations)
+           const unsigned int                    max_iterations,
+           const double                          residual_target)
     {
-      SolverControl control(max_iterations, tolerance * b.l2_norm(), false, false);
+      SolverControl control(max_iterations,
+                            std::max(tolerance * b.l2_norm(), residual_target),
+                            false,
+                            false);
       SolverFGMRES<TrilinosWrappers::MPI::Vector> solver(
         control,
         SolverFGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
@@ -258,7 +263,7 @@ namespace dilatant
         try
           {
             report.iterations = fgmres(A, x, b, *factorization,
-                                       relative_tolerance, reused_iterations);
+                                       relative_tolerance, reused_iterations, residual_target);
           }
         catch (const SolverControl::NoConvergence &)
           {
@@ -278,7 +283,7 @@ namespace dilatant
             report.factorised = true;
             report.iterations = reused_iterations +
                                 fgmres(A, x, b, *factorization,
-                                       relative_tolerance, max_iterations);
+                                       relative_tolerance, max_iterations, residual_target);
           }
         if (!report.factorised)
           fresh_solves_after_give_up = 0; // the kept factors did it
@@ -302,7 +307,7 @@ namespace dilatant
         try
           {
             report.iterations =
-              fgmres(A, x, b, amg, relative_tolerance, max_iterations);
+              fgmres(A, x, b, amg, relative_tolerance, max_iterations, residual_target);
           }
         catch (const SolverControl::NoConvergence &e)
           {

@@ -29,6 +29,8 @@ namespace dilatant
     if (flow.solver != "MUMPS")
       log << " " << flow.linear_iterations << " iterations";
     log << ", " << flow.factorizations << " factorizations";
+    if (flow.line_search_steps > 0)
+      log << ", " << flow.line_search_steps << " line-search halvings";
     if (flow.restarted)
       log << " (restarted with damped updates)";
     log << std::scientific << std::setprecision(4) << "; max |u_s| = " << speeds.solid

@@ -109,9 +109,34 @@ namespace dilatant
                         "'Newton' adds its "
                         "derivatives with respect to |S| and to the "
                         "end-of-step solid pressure (drag and convection "
-                        "stay Picard). Both iterate to the same "
-                        "convergence test ('Nonlinear tolerance'); Newton "
-                        "does not converge on a 2D collapse from rest.");
+                        "stay Picard): quadratic on the avalanche layer; on "
+                        "a 2D collapse from rest it converges only with a "
+                        "bounded tangent and a line search ('Newton tangent "
+                        "safety factor' 0.9, 'Maximum line search steps' 5), "
+                        "and then takes a third to a half of Picard's "
+                        "iterations and half to four fifths of its wall "
+                        "time at a tolerance of 1e-3 "
+                        "(doc/studies/rondon_nonlinear_scheme.md). "
+                        "Both iterate to the same convergence test "
+                        "('Nonlinear tolerance').");
+      prm.declare_entry("Newton tangent safety factor",
+                        "1",
+                        Patterns::Double(0., 1.),
+                        "With 'Nonlinear scheme = Newton': the derivative "
+                        "of the frictional viscosity with respect to |S| "
+                        "enters the tangent as 2 eta_s (1 + r) along the "
+                        "iterate's S (r = d ln eta_s / d ln |S|, near -1 "
+                        "where the friction barely depends on I_v), with r "
+                        "bounded below by minus this factor, so that the "
+                        "tangent stays at least (1 - factor) times the "
+                        "Picard one (ASPECT's SPD safety factor, for a "
+                        "viscosity that depends on |S| only). 1: the exact "
+                        "derivative, quadratic convergence on the avalanche "
+                        "layer, where 0.9 does not converge; the Rondon "
+                        "columns from rest converge with 0.9 and 'Maximum "
+                        "line search steps' 5, not with 1 "
+                        "(doc/studies/rondon_nonlinear_scheme.md). Units: "
+                        "none.");
       prm.declare_entry("Coupling scheme",
                         "single pass",
                         Patterns::Selection("single pass|iterated"),
@@ -278,6 +303,7 @@ namespace dilatant
         viscosity_scheme         = scheme == "Newton" ? ViscosityScheme::newton :
                                                         ViscosityScheme::picard;
       }
+      newton_tangent_safety = prm.get_double("Newton tangent safety factor");
       require_entry(!frictional_viscosity || uses_contact_pressure(),
                     "Two-phase flow/Solid viscosity model",
                     prm.get("Solid viscosity model"),

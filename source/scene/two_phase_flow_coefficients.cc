@@ -169,8 +169,11 @@ namespace dilatant
                   rho_s * nu + flow.clear_fluid.background_solid_viscosity;
                 if (newton)
                   {
-                    const double r = physics::frictional_viscosity_log_slope(
-                      law, I, friction, nu, shear_rate);
+                    // Bounded so that the tangent stays positive definite.
+                    const double r =
+                      std::max(physics::frictional_viscosity_log_slope(law, I, friction, nu,
+                                                                       shear_rate),
+                               -flow.newton_tangent_safety);
                     c.solid_viscosity_slope[q] = rho_s * nu * r;
                     c.solid_strain_rate[q]     = strain_rate[q];
                     c.solid_viscosity_pressure_slope[q] =

@@ -67,6 +67,7 @@ namespace dilatant
     problem.damped_restart = two_phase_flow.frictional_viscosity;
     problem.relaxed_updates =
       two_phase_flow.frictional_viscosity && !two_phase_flow.newton();
+    problem.line_search    = two_phase_flow.newton();
     problem.time           = time;
     problem.timer          = &timer;
 

@@ -23,6 +23,8 @@ namespace dilatant
     std::string solver;
     /** Whether the iterations were restarted with damped updates. */
     bool restarted = false;
+    /** Halvings of updates by the line search (each an assembly). */
+    unsigned int line_search_steps = 0;
   };
 
   /**
@@ -30,9 +32,11 @@ namespace dilatant
    * time step: assemble with the iterate, test the residual of the iterate
    * in that system, solve for the next iterate. Iterations that do not
    * converge start once more from the first iterate with damped updates
-   * (where the caller allows it). Entries of subsection "Two-phase flow":
-   * 'Maximum nonlinear iterations', 'Nonlinear tolerance', 'Restart
-   * damping', 'Restart damping residual'.
+   * (where the caller allows it); Newton updates are shortened by a line
+   * search. Entries of subsection "Two-phase flow": 'Maximum nonlinear
+   * iterations', 'Nonlinear tolerance', 'Restart damping', 'Restart damping
+   * residual', 'Picard relaxation', 'Maximum line search steps', 'Maximum
+   * forcing term'.
    */
   template <int dim>
   class FlowNonlinearSolver
@@ -59,6 +63,9 @@ namespace dilatant
       /** Whether the updates are over-relaxed by 'Picard relaxation'
        *  (Picard iterations on the frictional viscosity). */
       bool relaxed_updates = false;
+      /** Whether updates are halved until the residual falls
+       *  ('Maximum line search steps'; Newton). */
+      bool line_search = false;
       /** The time the step ends at (s), for messages. */
       double time = 0;
       /** If set, times the linear solves ("flow linear solves"). */
@@ -91,6 +98,10 @@ namespace dilatant
     /** Factor w of each update, u_k + w (u* - u_k), in the iterations of
      *  a Problem with relaxed_updates but for the damped restart. */
     double picard_relaxation = 1.5;
+    /** Most halvings of one update by the line search. */
+    unsigned int max_line_search_steps = 0;
+    /** Largest forcing term of the inexact linear solves (0: exact). */
+    double max_forcing = 0.1;
 
   private:
     /**

@@ -68,6 +68,10 @@ namespace dilatant
             nullptr,
           const std::vector<std::vector<bool>> &constant_modes = {});
 
+    /** FGMRES may also stop once |b - A x| is below this (l2; 0: only the
+     *  relative tolerance counts). */
+    double residual_target = 0;
+
     /** Forget a kept factorisation (e.g. after the mesh changed). */
     void
     clear();

@@ -46,6 +46,7 @@ namespace dilatant
       linear_iterations += pass.linear_iterations;
       factorizations += pass.factorizations;
       restarted = restarted || pass.restarted;
+      line_search_steps += pass.line_search_steps;
     }
   };
   /** The state after a recorded step, and what the step did. */

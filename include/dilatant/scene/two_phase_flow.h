@@ -154,6 +154,9 @@ namespace dilatant
       newton
     };
     ViscosityScheme viscosity_scheme = ViscosityScheme::newton;
+    /** 'Newton tangent safety factor': the log slope of the frictional
+     *  viscosity in the tangent is bounded below by its negative. */
+    double newton_tangent_safety = 1;
 
     bool
     newton() const
