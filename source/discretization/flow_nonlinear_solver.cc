@@ -196,6 +196,62 @@ namespace dilatant
     }
 
     /**
+     * Backtracking along an update (Armijo): an iterate whose residual norm
+     * is not below (1 - 1e-4 a) times the norm the update started from, a
+     * the fraction of the update taken, is moved back to half that
+     * fraction, at most @p max_halvings times; the last is kept as it is.
+     */
+    class LineSearch
+    {
+    public:
+      explicit LineSearch(const unsigned int max_halvings)
+        : max_halvings(max_halvings)
+      {}
+
+      /** Before a solve: the iterate the update starts from. */
+      void
+      begin(const TrilinosWrappers::MPI::Vector &iterate)
+      {
+        if (max_halvings > 0)
+          start = iterate;
+      }
+
+      /** After the solve: the new iterate, the full update. */
+      void
+      end(const TrilinosWrappers::MPI::Vector &iterate)
+      {
+        if (max_halvings == 0)
+          return;
+        update = iterate;
+        update -= start;
+        fraction = 1;
+        halvings = 0;
+      }
+
+      /**
+       * Whether @p iterate, of residual norm @p norm, is replaced by a
+       * shorter update (whose constrained entries the caller sets).
+       */
+      bool
+      shortens(const double norm, const double start_norm, TrilinosWrappers::MPI::Vector &iterate)
+      {
+        if (halvings >= max_halvings || norm <= (1 - 1e-4 * fraction) * start_norm)
+          return false;
+        fraction /= 2;
+        ++halvings;
+        iterate = start;
+        iterate.add(fraction, update);
+        return true;
+      }
+
+    private:
+      const unsigned int            max_halvings;
+      TrilinosWrappers::MPI::Vector start, update;
+      double                        fraction = 1;
+      unsigned int                  halvings = 0;
+    };
+
+    /**
      * Constrained rows hold only a diagonal entry, as large as the cell
      * matrices' (a stiff packing's viscosity), and distribute() has given
      * their entries the constraint's values: at a hanging node that is not
@@ -245,16 +301,13 @@ namespace dilatant
     ghosted_iterate                               = iterate;
     TrilinosWrappers::MPI::Vector last_iterate;
     double                        residual = 1;
-    // The line search: the iterate an update started from, the update,
-    // the fraction of it taken and the residual norm at its start.
-    const bool                    line_search = problem.line_search && max_line_search_steps > 0;
-    TrilinosWrappers::MPI::Vector update_start, update;
-    double                        update_fraction = 1, start_norm = 0;
-    unsigned int                  halvings        = 0;
-    // Inexact solves: FGMRES may stop at this fraction of the residual
-    // the update starts from.
-    const bool                    inexact = problem.nonlinear && max_forcing > 0;
-    double                        forcing = 0;
+    const bool line_search = problem.line_search && max_line_search_steps > 0;
+    LineSearch search(line_search ? max_line_search_steps : 0);
+    // Inexact solves: FGMRES may stop at this fraction of start_norm, the
+    // residual norm of the iterate the update starts from.
+    const bool inexact    = problem.nonlinear && max_forcing > 0;
+    double     forcing    = 0;
+    double     start_norm = 0;
     for (unsigned int k = 0;; ++k)
       {
         // A system that does not depend on the iterate needs one solve.
@@ -277,16 +330,10 @@ namespace dilatant
             residual         = r.relative();
             if (r.norm <= tolerance * r.scale)
               break;
-            // Backtracking (Armijo): halve the update until the residual
-            // falls; the last halving is taken as it is.
-            if (line_search && r.norm > (1 - 1e-4 * update_fraction) * start_norm &&
-                halvings < max_line_search_steps)
+            // A shorter update is assembled again, without a solve.
+            if (search.shortens(r.norm, start_norm, iterate))
               {
-                update_fraction /= 2;
-                ++halvings;
                 ++report.line_search_steps;
-                iterate = update_start;
-                iterate.add(update_fraction, update);
                 constraints.distribute(iterate);
                 ghosted_iterate = iterate;
                 --k;
@@ -294,9 +341,7 @@ namespace dilatant
               }
             if (inexact)
               forcing = next_forcing(forcing, r.norm / start_norm, max_forcing);
-            start_norm      = r.norm;
-            update_fraction = 1;
-            halvings        = 0;
+            start_norm = r.norm;
             if (k == max_iterations)
               {
                 failure = "the " + problem.scheme + " iterations of the flow at t = " +
@@ -315,8 +360,7 @@ namespace dilatant
                                                                   1.;
         if (factor != 1)
           last_iterate = iterate;
-        if (line_search)
-          update_start = iterate;
+        search.begin(iterate);
         std::optional<TimerOutput::Scope> scope;
         if (problem.timer != nullptr)
           scope.emplace(*problem.timer, "flow linear solves");
@@ -333,11 +377,7 @@ namespace dilatant
         if (factor != 1)
           iterate.sadd(factor, 1 - factor, last_iterate);
         constraints.distribute(iterate);
-        if (line_search)
-          {
-            update = iterate;
-            update -= update_start;
-          }
+        search.end(iterate);
         ghosted_iterate = iterate;
         ++report.nonlinear_iterations;
         report.linear_iterations += solve.iterations;
