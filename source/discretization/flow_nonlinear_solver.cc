@@ -208,6 +208,12 @@ namespace dilatant
         : max_halvings(max_halvings)
       {}
 
+      bool
+      active() const
+      {
+        return max_halvings > 0;
+      }
+
       /** Before a solve: the iterate the update starts from. */
       void
       begin(const TrilinosWrappers::MPI::Vector &iterate)
@@ -301,8 +307,7 @@ namespace dilatant
     ghosted_iterate                               = iterate;
     TrilinosWrappers::MPI::Vector last_iterate;
     double                        residual = 1;
-    const bool line_search = problem.line_search && max_line_search_steps > 0;
-    LineSearch search(line_search ? max_line_search_steps : 0);
+    LineSearch search(problem.line_search ? max_line_search_steps : 0);
     // Inexact solves: FGMRES may stop at this fraction of start_norm, the
     // residual norm of the iterate the update starts from.
     const bool inexact    = problem.nonlinear && max_forcing > 0;
@@ -317,10 +322,10 @@ namespace dilatant
         const auto &A = system.get_matrix();
         const auto &b = system.get_rhs();
 
-        if (k == 0 && (line_search || inexact))
+        if (k == 0 && (search.active() || inexact))
           {
             start_norm = residual_of(A, iterate, b, constraints).norm;
-            forcing    = max_forcing;
+            forcing    = inexact ? max_forcing : 0.;
           }
         // Converged when the latest iterate solves the system assembled
         // with it.
@@ -365,14 +370,13 @@ namespace dilatant
         if (problem.timer != nullptr)
           scope.emplace(*problem.timer, "flow linear solves");
         solve_constrained_rows(A, b, constraints, iterate);
-        linear_solver.residual_target = forcing * start_norm;
         const SolverReport solve = linear_solver.solve(
           A,
           iterate,
           b,
           block_preconditioner ? &system.get_block_preconditioner() : nullptr,
-          constant_modes);
-        linear_solver.residual_target = 0;
+          constant_modes,
+          forcing * start_norm);
         scope.reset();
         if (factor != 1)
           iterate.sadd(factor, 1 - factor, last_iterate);

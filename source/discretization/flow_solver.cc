@@ -228,7 +228,8 @@ namespace dilatant
                     TrilinosWrappers::MPI::Vector          &x,
                     const TrilinosWrappers::MPI::Vector    &b,
                     const TrilinosWrappers::SparseMatrix   *block_preconditioner,
-                    const std::vector<std::vector<bool>>   &constant_modes)
+                    const std::vector<std::vector<bool>>   &constant_modes,
+                    const double                            residual_target)
   {
     SolverReport report;
     if (method == "direct")

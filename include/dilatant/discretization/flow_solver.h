@@ -57,8 +57,9 @@ namespace dilatant
      * Solve A x = b; x holds owned entries only and is the initial guess of
      * the iterative methods. @p block_preconditioner and @p constant_modes
      * (per component, as DoFTools::extract_constant_modes gives them) are
-     * used by the block AMG method only. Throws std::runtime_error if the
-     * solve fails.
+     * used by the block AMG method only. FGMRES may also stop once |b - A x|
+     * is below @p residual_target (l2; 0: only the relative tolerance
+     * counts). Throws std::runtime_error if the solve fails.
      */
     SolverReport
     solve(const dealii::TrilinosWrappers::SparseMatrix &A,
@@ -66,11 +67,8 @@ namespace dilatant
           const dealii::TrilinosWrappers::MPI::Vector  &b,
           const dealii::TrilinosWrappers::SparseMatrix *block_preconditioner =
             nullptr,
-          const std::vector<std::vector<bool>> &constant_modes = {});
-
-    /** FGMRES may also stop once |b - A x| is below this (l2; 0: only the
-     *  relative tolerance counts). */
-    double residual_target = 0;
+          const std::vector<std::vector<bool>> &constant_modes  = {},
+          const double                          residual_target = 0);
 
     /** Forget a kept factorisation (e.g. after the mesh changed). */
     void
