@@ -58,3 +58,18 @@ add_test(NAME mpi/statistics_agree_on_1_and_2_ranks
           -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/app/tank_with_outlet.prm
           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/mpi/statistics_agree
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/compare_ranks.cmake)
+
+# The loose Rondon column on an adaptive mesh: the same meshes, volumes,
+# probes and front on 1 and 2 ranks to 1e-3. The iteration counts (fields
+# 8-10) are left out: run to run, the 2-rank round-off can tip a line-search
+# halving or a refactorisation one way or the other.
+add_test(NAME mpi/rondon_loose_adaptive_agrees_on_1_and_2_ranks
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dilatant>
+          -DMPIEXEC=${DEAL_II_MPIEXEC} -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+          -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/app/rondon_loose_reduced_adaptive.prm
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/mpi/rondon_loose_adaptive_agrees
+          -DRELATIVE_TOLERANCE=1e-3 -DEXCLUDE_FIELDS=8-10
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/compare_ranks.cmake)
+# The longest test (two runs, about 4 minutes): started first.
+set_tests_properties(mpi/rondon_loose_adaptive_agrees_on_1_and_2_ranks
+  PROPERTIES COST 10000)

@@ -1,6 +1,16 @@
-# Run the same scene on 1 and on 2 MPI ranks and require identical
-# statistics tables (numdiff with the harness's tolerances).
-#   cmake -DEXE=... -DMPIEXEC=... -DNUMDIFF=... -DPRM=... -DWORKDIR=... -P compare_ranks.cmake
+# Run the same scene on 1 and on 2 MPI ranks and require the same
+# statistics tables: identical (numdiff to relative 1e-10) by default, or
+# to RELATIVE_TOLERANCE with the columns EXCLUDE_FIELDS (a numdiff range,
+# e.g. 8-10) left out.
+#   cmake -DEXE=... -DMPIEXEC=... -DNUMDIFF=... -DPRM=... -DWORKDIR=...
+#         [-DRELATIVE_TOLERANCE=...] [-DEXCLUDE_FIELDS=...] -P compare_ranks.cmake
+if(NOT DEFINED RELATIVE_TOLERANCE)
+  set(RELATIVE_TOLERANCE 1e-10)
+endif()
+set(_exclude)
+if(DEFINED EXCLUDE_FIELDS)
+  set(_exclude -X 1:${EXCLUDE_FIELDS} -X 2:${EXCLUDE_FIELDS})
+endif()
 file(REMOVE_RECURSE "${WORKDIR}")
 foreach(_ranks 1 2)
   file(MAKE_DIRECTORY "${WORKDIR}/ranks${_ranks}")
@@ -18,12 +28,13 @@ foreach(_ranks 1 2)
   set(_table${_ranks} ${_tables})
 endforeach()
 file(READ "${_table1}" _content)
-string(REGEX MATCHALL "\n[0-9]" _rows "${_content}")
+string(REGEX MATCHALL "\n *[0-9]" _rows "${_content}")
 list(LENGTH _rows _n_rows)
 if(_n_rows LESS 2)
   message(FATAL_ERROR "the statistics table has fewer than two rows:\n${_content}")
 endif()
-execute_process(COMMAND "${NUMDIFF}" -a 1e-12 -r 1e-10 -s " \t\n" "${_table1}" "${_table2}"
+execute_process(COMMAND "${NUMDIFF}" -a 1e-12 -r ${RELATIVE_TOLERANCE} ${_exclude}
+          -s " \t\n" "${_table1}" "${_table2}"
   RESULT_VARIABLE _code OUTPUT_VARIABLE _out)
 if(NOT _code EQUAL 0)
   message(FATAL_ERROR "statistics differ between 1 and 2 ranks:\n${_out}")
