@@ -1,4 +1,5 @@
 #include <dilatant/discretization/flow_nonlinear_solver.h>
+#include <dilatant/discretization/forcing_term.h>
 #include <dilatant/input_error.h>
 
 #include <cmath>
@@ -179,23 +180,6 @@ namespace dilatant
     }
 
     /**
-     * The forcing term of the next linear solve after an iteration that
-     * changed the residual norm by @p ratio: Eisenstat and Walker's choice
-     * 2 (gamma 0.9, alpha 2), with their safeguard against a sudden fall,
-     * at most @p max_forcing.
-     */
-    double
-    next_forcing(const double forcing, const double ratio, const double max_forcing)
-    {
-      if (!std::isfinite(ratio))
-        return max_forcing;
-      double next = 0.9 * ratio * ratio;
-      if (0.9 * forcing * forcing > 0.1)
-        next = std::max(next, 0.9 * forcing * forcing);
-      return std::min(next, max_forcing);
-    }
-
-    /**
      * Backtracking along an update (Armijo): an iterate whose residual norm
      * is not below (1 - 1e-4 a) times the norm the update started from, a
      * the fraction of the update taken, is moved back to half that
@@ -345,7 +329,7 @@ namespace dilatant
                 continue;
               }
             if (inexact)
-              forcing = next_forcing(forcing, r.norm / start_norm, max_forcing);
+              forcing = next_forcing_term(forcing, r.norm / start_norm, max_forcing);
             start_norm = r.norm;
             if (k == max_iterations)
               {
