@@ -323,20 +323,17 @@ namespace dilatant
             {
               const double delta = physics::dilatancy_coefficient(
                 law, phi_K, physics::equilibrium_solid_fraction(law, I));
-              next_pl[i] = network ? physics::evolved_plastic_fraction(
+              const bool evolves =
+                network && physics::plastic_fraction_evolves(phi_K, phi_pl);
+              next_pl[i] = evolves ? physics::evolved_plastic_fraction(
                                        law, phi_pl, delta, shear_rate, dt) :
                                      phi_pl;
-              next_rate[i] = network ? delta * shear_rate : 0.;
+              next_rate[i] = evolves ? delta * shear_rate : 0.;
               // The log reports phi_pl of the network cells below the cap
-              // phi_rcp. The step limit counts those whose contact pressure
-              // depends on phi_pl: not those held at the cap, nor those
-              // without contacts (phi <= phi_pl) before and after the change
-              // whose phi_pl moves away from phi (delta <= 0): their p_c is
-              // 0 whatever phi_pl is, now and later. A dilating one is
-              // counted, so that it comes into contact in small steps.
+              // phi_rcp; the step limit counts those whose phi_pl evolves.
               if (network && next_pl[i] < law.random_close_packing)
                 {
-                  if (phi_K > std::min(phi_pl, double(next_pl[i])) || delta > 0)
+                  if (evolves)
                     report.max_plastic_rate =
                       std::max(report.max_plastic_rate, std::abs(delta) * shear_rate);
                   report.min_plastic_fraction =

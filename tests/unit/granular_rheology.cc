@@ -116,6 +116,12 @@ main()
   // Compaction (delta -0.4): 0.6 e^0.4 = 0.895 -> capped at phi_rcp 0.625.
   std::cout << "phi_pl after delta |S| dt = -0.4: "
             << evolved_plastic_fraction(r, 0.6, -0.4, 2, 0.5) << '\n';
+  // phi_pl evolves in contact only, phi >= phi_pl: 0.58 against 0.57 (in
+  // contact), 0.57 (just touching), 0.56 (parted).
+  std::cout << "phi_pl evolves at phi 0.58, 0.57, 0.56 (phi_pl 0.57): "
+            << plastic_fraction_evolves(0.58, 0.57) << ' '
+            << plastic_fraction_evolves(0.57, 0.57) << ' '
+            << plastic_fraction_evolves(0.56, 0.57) << '\n';
   // Network weight of p_ss, (phi - 0.3) / 0.1 in [0, 1]: phi 0.2: 0,
   // 0.35: 0.5, 0.5: 1.
   std::cout << "network weight, phi 0.2: " << network_weight(r, 0.2)

@@ -535,6 +535,21 @@ namespace dilatant
     }
 
     /**
+     * Whether phi_pl evolves in a cell of solid fraction @p phi: only while
+     * its grains are in contact, phi >= phi_pl (the reference
+     * implementation's delta pos(phi - phi_pl)). Dilatancy is a
+     * rearrangement of a contact network; a cell without one keeps its
+     * phi_pl, and its grains touch again once they are packed as densely
+     * as when they parted. Evolving there, the compaction law raised the
+     * phi_pl of sheared suspensions to phi_rcp, where contacts never return.
+     */
+    inline bool
+    plastic_fraction_evolves(const double phi, const double plastic_fraction)
+    {
+      return phi >= plastic_fraction;
+    }
+
+    /**
      * Exact update of d phi_pl/dt = -phi_pl delta |S| over @p dt with delta
      * and |S| frozen: phi_pl exp(-delta |S| dt), at most phi_rcp (no packing
      * has its onset of contacts above random close packing; a compacting
