@@ -552,9 +552,8 @@ namespace dilatant
     /**
      * Exact update of d phi_pl/dt = -phi_pl delta |S| over @p dt with delta
      * and |S| frozen: phi_pl exp(-delta |S| dt), at most phi_rcp (no packing
-     * has its onset of contacts above random close packing; a compacting
-     * cell that has lost its contacts, phi < phi_pl, would otherwise let
-     * phi_pl grow without bound).
+     * has its onset of contacts above random close packing; one step of
+     * compaction may carry phi_pl past it).
      */
     inline double
     evolved_plastic_fraction(const GranularRheology &r,
