@@ -297,7 +297,13 @@ namespace dilatant
           const PhaseShapes<dim> fluid{a.fluid_dofs, s.v_f, s.e_f, s.div_f, s.grad_v_f,
                                        eta_f, m_f,
                                        c.advection ? &c.fluid_advection[k] : nullptr};
-          weigh_phase_shapes(a, solid, beta);
+          // In a suspended cell the drag acts on the solid velocity as its
+          // weight does: on v + s (Pi v - v), so that the face fluxes carry
+          // the grains at their drag-limited speed; the rest of v is held
+          // to Pi v by the same drag ("Weight of suspended grains").
+          const double share          = c.suspended_share;
+          const bool   suspended_drag = share > 0;
+          weigh_phase_shapes(a, solid, suspended_drag ? 0. : beta);
           weigh_phase_shapes(a, fluid, beta);
           const auto velocity_pair =
             [&](const PhaseShapes<dim> &p, const unsigned int i, const unsigned int j) {
@@ -309,8 +315,10 @@ namespace dilatant
           // phi grad p . v_s + (1-phi) grad p . v_f and its adjoint, the
           // mixture continuity -q div(phi u_s + (1-phi) u_f) integrated by
           // parts; boundary term: add_continuity_boundary_terms).
+          const std::vector<Tensor<1, dim>> &dragged_v_s =
+            suspended_drag ? a.suspended_v_s[k] : s.v_s;
           const auto drag_pair = [&](const unsigned int i, const unsigned int j) {
-            return -beta * (s.v_s[i] * s.v_f[j]);
+            return -beta * (dragged_v_s[i] * s.v_f[j]);
           };
           const auto add = [&](const unsigned int i, const unsigned int j, const double value) {
             a.matrix(i, j) += value * JxW;
@@ -342,6 +350,20 @@ namespace dilatant
           };
           add_velocity_block(solid, tangent);
           add_velocity_block(fluid, 0.);
+          if (suspended_drag)
+            {
+              const double hold = (2 - share) / share;
+              for (const unsigned int i : a.solid_dofs)
+                for (const unsigned int j : a.solid_dofs)
+                  {
+                    const Tensor<1, dim> &ti = dragged_v_s[i], &tj = dragged_v_s[j];
+                    const double          value =
+                      beta * (ti * tj + hold * ((s.v_s[i] - ti) * (s.v_s[j] - tj)));
+                    add(i, j, value);
+                    if (block_preconditioner)
+                      a.preconditioner(i, j) += value * JxW;
+                  }
+            }
           for (const unsigned int i : a.solid_dofs)
             {
               for (const unsigned int j : a.fluid_dofs)
