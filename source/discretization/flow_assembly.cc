@@ -297,13 +297,15 @@ namespace dilatant
           const PhaseShapes<dim> fluid{a.fluid_dofs, s.v_f, s.e_f, s.div_f, s.grad_v_f,
                                        eta_f, m_f,
                                        c.advection ? &c.fluid_advection[k] : nullptr};
-          // In a suspended cell the drag acts on the solid velocity as its
-          // weight does: on v + s (Pi v - v), so that the face fluxes carry
-          // the grains at their drag-limited speed; the rest of v is held
-          // to Pi v by the same drag ("Weight of suspended grains").
+          // In a suspended cell the grains' drag acts on the solid velocity
+          // as their weight does: on v + s (Pi v - v), so that the face
+          // fluxes carry them at their drag-limited speed; the rest of v is
+          // held to Pi v by the same drag ("Weight of suspended grains").
+          // The masking drag of clear fluid acts on v.
           const double share          = c.suspended_share;
           const bool   suspended_drag = share > 0;
-          weigh_phase_shapes(a, solid, suspended_drag ? 0. : beta);
+          const double grain_drag     = suspended_drag ? beta - c.masking_drag[k] : 0.;
+          weigh_phase_shapes(a, solid, beta - grain_drag);
           weigh_phase_shapes(a, fluid, beta);
           const auto velocity_pair =
             [&](const PhaseShapes<dim> &p, const unsigned int i, const unsigned int j) {
@@ -318,7 +320,7 @@ namespace dilatant
           const std::vector<Tensor<1, dim>> &dragged_v_s =
             suspended_drag ? a.suspended_v_s[k] : s.v_s;
           const auto drag_pair = [&](const unsigned int i, const unsigned int j) {
-            return -beta * (dragged_v_s[i] * s.v_f[j]);
+            return -((beta - grain_drag) * s.v_s[i] + grain_drag * dragged_v_s[i]) * s.v_f[j];
           };
           const auto add = [&](const unsigned int i, const unsigned int j, const double value) {
             a.matrix(i, j) += value * JxW;
@@ -358,7 +360,7 @@ namespace dilatant
                   {
                     const Tensor<1, dim> &ti = dragged_v_s[i], &tj = dragged_v_s[j];
                     const double          value =
-                      beta * (ti * tj + hold * ((s.v_s[i] - ti) * (s.v_s[j] - tj)));
+                      grain_drag * (ti * tj + hold * ((s.v_s[i] - ti) * (s.v_s[j] - tj)));
                     add(i, j, value);
                     if (block_preconditioner)
                       a.preconditioner(i, j) += value * JxW;

@@ -119,10 +119,14 @@ namespace dilatant
                            JxW;
               b.solid_viscous += 2 * c.solid_viscosity[q] * physics::deviatoric_square(e_u[q]) * JxW;
               b.fluid_viscous += 2 * c.fluid_viscosity[q] * physics::deviatoric_square(e_w[q]) * JxW;
-              b.drag += c.drag[q] *
-                        (s > 0 ? (u_p - w[q]).norm_square() + (2 - s) / s * (u[q] - u_p).norm_square() :
-                                 (u[q] - w[q]).norm_square()) *
-                        JxW;
+              // In a suspended cell the grains' drag acts on u_p and holds
+              // u_s to it (flow assembly); the masking drag acts on u_s.
+              const double grain_drag = s > 0 ? c.drag[q] - c.masking_drag[q] : 0.;
+              b.drag += (c.drag[q] - grain_drag) * (u[q] - w[q]).norm_square() * JxW;
+              if (s > 0)
+                b.drag += grain_drag *
+                          ((u_p - w[q]).norm_square() + (2 - s) / s * (u[q] - u_p).norm_square()) *
+                          JxW;
               b.pore_pressure += grad_p[q] * (phi * u_p + (1 - phi) * w[q]) * JxW;
               b.kinetic_energy +=
                 (rho_s * phi * u[q].norm_square() + rho_f * (1 - phi) * w[q].norm_square()) / 2 *

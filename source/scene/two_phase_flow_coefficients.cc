@@ -188,10 +188,10 @@ namespace dilatant
             c.fluid_viscosity[q] = rho_f * nu_f * (1 - phi_q);
 
             const double relative_speed = (u_f[q] - u_s[q]).norm();
-            c.drag[q] =
-              physics::interphase_drag_coefficient(
-                flow.drag, phi_q, relative_speed, rho_f, nu_f) +
-              physics::masking_drag_coefficient(flow.clear_fluid, phi_q);
+            c.masking_drag[q] = physics::masking_drag_coefficient(flow.clear_fluid, phi_q);
+            c.drag[q] = physics::interphase_drag_coefficient(
+                          flow.drag, phi_q, relative_speed, rho_f, nu_f) +
+                        c.masking_drag[q];
 
             // Buoyant weight of the grains (p is the excess pore pressure);
             // a suspended share acts on the face fluxes (flow assembly).

@@ -37,6 +37,7 @@ namespace dilatant
       solid_viscosity.resize(n_points);
       fluid_viscosity.resize(n_points);
       drag.resize(n_points);
+      masking_drag.resize(n_points);
       solid_mass.resize(n_points);
       fluid_mass.resize(n_points);
       solid_force.resize(n_points);
@@ -56,6 +57,9 @@ namespace dilatant
     std::vector<double> fluid_viscosity;
     /** Drag coefficient beta (kg m^-3 s^-1). */
     std::vector<double> drag;
+    /** The part of beta that ties a masked solid to the fluid (clear
+     *  fluid), which acts on the whole of u_s also in a suspended cell. */
+    std::vector<double> masking_drag;
     /** Implicit inertia m_s, m_f (kg m^-3 s^-1), e.g. rho_s phi / dt; 0 steady. */
     std::vector<double> solid_mass;
     std::vector<double> fluid_mass;
